@@ -1,0 +1,154 @@
+"""Projectiles launched from the ground (mex62, mex65, mex66, any azimuth).
+
+First order in ω, with v₀ = (v_s, v_e, v_u) and flat flight time T₀ = 2v_u/g,
+the Coriolis acceleration −2ω⃗ × v integrated twice along the parabola gives
+
+    Δx = ω T₀² (s v_e + c v_s v_e / v_u)                 (south)
+    Δy = ω T₀² (c (v_e²/v_u − v_u/3) − s v_s)            (east)
+
+including the first-order change of the flight time, ΔT = ω c v_e T₀²/v_u,
+caused by the vertical Coriolis component 2ω c v_e (the Eötvös effect). Split
+along the azimuth these are the change of range and the deflection to the
+right of the track; for a launch due east they reduce to mex66's
+ΔR = √(2R³/g) ω c [cot^½ α − ⅓ tan^{3/2} α] and mex65's 4ω v₀³ s sin²α cos α / g².
+A vertical throw to height h (mex62) lands (4/3) ω c √(8h³/g) west of the
+launch point and passes (2/3) of that at the top.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from . import uniform
+from ._backend import inputs, require, require_finite, require_latitude, require_positive, sincos_deg
+from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
+from .frame import azimuth_unit, dot, latitude_sincos, right_unit
+
+
+@dataclass(frozen=True)
+class LaunchResult:
+    """Lengths in m, times in s; ``right_*`` positive to the right of the track,
+    ``downrange_*`` the change of range along the azimuth, ``south/east_exact_m``
+    the exact landing point."""
+
+    range_m: object
+    flight_time_s: object
+    right_first_m: object
+    downrange_first_m: object
+    flight_time_first_s: object
+    right_exact_m: object
+    downrange_exact_m: object
+    south_exact_m: object
+    east_exact_m: object
+    flight_time_exact_s: object
+    perturbation: object  # ωT₀
+
+
+def _check_common(xp, lat, g, w):
+    require_latitude(xp, lat)
+    require_positive(xp, "g_m_s2", g)
+    require_finite(xp, "omega_rad_s", w)
+
+
+def launch(
+    speed_m_s,
+    angle_deg,
+    lat_deg,
+    azimuth_deg=90.0,
+    g_m_s2=STANDARD_GRAVITY_M_S2,
+    omega_rad_s=EARTH_ROTATION_RATE_RAD_S,
+) -> LaunchResult:
+    """Landing of a projectile fired from the ground at ``speed_m_s``,
+    elevation ``angle_deg`` (0 < α ≤ 90) toward ``azimuth_deg`` (clockwise from N)."""
+    xp, v, alpha, lat, azimuth, g, w = inputs(speed_m_s, angle_deg, lat_deg, azimuth_deg, g_m_s2, omega_rad_s)
+    require_positive(xp, "speed_m_s", v)
+    require(xp, "angle_deg", alpha, (alpha > 0) & (alpha <= 90), "an elevation in (0, 90] degrees")
+    require_finite(xp, "azimuth_deg", azimuth)
+    _check_common(xp, lat, g, w)
+    s, c = latitude_sincos(xp, lat)
+    sin_el, cos_el = sincos_deg(xp, alpha)
+    track, right = azimuth_unit(xp, azimuth), right_unit(xp, azimuth)
+    v_h = v * cos_el
+    v_s, v_e, v_u = v_h * track[0], v_h * track[1], v * sin_el
+    t0 = 2 * v_u / g
+    wt2 = w * t0 * t0
+    dx = wt2 * (s * v_e + c * v_s * v_e / v_u)
+    dy = wt2 * (c * (v_e * v_e / v_u - v_u / 3) - s * v_s)
+    first = (dx, dy, 0.0 * dx)
+    zero = 0.0 * v
+    exact = uniform.landing((zero, zero, zero), (v_s, v_e, v_u), lat, g, w)
+    return LaunchResult(
+        range_m=v_h * t0,
+        flight_time_s=t0,
+        right_first_m=dot(first, right),
+        downrange_first_m=dot(first, track),
+        flight_time_first_s=t0 + w * c * v_e * t0 * t0 / v_u,
+        right_exact_m=dot(exact.displacement_m, right),
+        downrange_exact_m=dot(exact.displacement_m, track),
+        south_exact_m=exact.position_m[0],
+        east_exact_m=exact.position_m[1],
+        flight_time_exact_s=exact.time_s,
+        perturbation=abs(w) * t0,
+    )
+
+
+@dataclass(frozen=True)
+class VerticalThrowResult:
+    """Deflections in m (east positive, so negative = west), times in s."""
+
+    apex_height_m: object
+    speed_m_s: object
+    apex_east_first_m: object
+    land_east_first_m: object
+    apex_east_exact_m: object
+    apex_south_exact_m: object
+    apex_height_exact_m: object
+    apex_time_exact_s: object
+    land_east_exact_m: object
+    land_south_exact_m: object
+    flight_time_s: object
+    flight_time_exact_s: object
+    perturbation: object  # ωT₀
+
+
+def vertical_throw(
+    lat_deg,
+    height_m=None,
+    speed_m_s=None,
+    g_m_s2=STANDARD_GRAVITY_M_S2,
+    omega_rad_s=EARTH_ROTATION_RATE_RAD_S,
+) -> VerticalThrowResult:
+    """A body thrown straight up, given the height it reaches (flat Earth,
+    v₀ = √(2gh)) or its launch speed (mex62)."""
+    if (height_m is None) == (speed_m_s is None):
+        raise ValueError("give exactly one of height_m and speed_m_s")
+    given = height_m if speed_m_s is None else speed_m_s
+    xp, given, lat, g, w = inputs(given, lat_deg, g_m_s2, omega_rad_s)
+    require_positive(xp, "height_m" if speed_m_s is None else "speed_m_s", given)
+    _check_common(xp, lat, g, w)
+    if speed_m_s is None:
+        h, v = given, xp.sqrt(2 * g * given)
+    else:
+        h, v = given * given / (2 * g), given
+    s, c = latitude_sincos(xp, lat)
+    t0 = 2 * v / g
+    land_east_first = -w * c * v * t0 * t0 / 3  # = −(4/3) ω c √(8h³/g)
+    zero = 0.0 * v
+    start = ((zero, zero, zero), (zero, zero, v), lat, g, w)
+    top = uniform.apex(*start)
+    down = uniform.landing(*start)
+    return VerticalThrowResult(
+        apex_height_m=h,
+        speed_m_s=v,
+        apex_east_first_m=0.5 * land_east_first,
+        land_east_first_m=land_east_first,
+        apex_east_exact_m=top.position_m[1],
+        apex_south_exact_m=top.position_m[0],
+        apex_height_exact_m=top.position_m[2],
+        apex_time_exact_s=top.time_s,
+        land_east_exact_m=down.position_m[1],
+        land_south_exact_m=down.position_m[0],
+        flight_time_s=t0,
+        flight_time_exact_s=down.time_s,
+        perturbation=abs(w) * t0,
+    )
