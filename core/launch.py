@@ -44,6 +44,17 @@ class LaunchResult:
     perturbation: object  # ωT₀
 
 
+def _sum_or_zero(xp, *terms):
+    """Sum of the terms, or exactly 0 where it is below their rounding error.
+
+    At α = 60° due east, mex66's bracket cot^½α − ⅓tan^{3/2}α vanishes: the
+    sum of rounded terms would say ±3e-16 m instead.
+    """
+    total = sum(terms)
+    size = sum(abs(t) for t in terms)
+    return xp.where(abs(total) <= 8 * 2.220446049250313e-16 * size, 0.0 * total, total)
+
+
 def _check_common(xp, lat, g, w):
     require_latitude(xp, lat)
     require_positive(xp, "g_m_s2", g)
@@ -72,16 +83,15 @@ def launch(
     v_s, v_e, v_u = v_h * track[0], v_h * track[1], v * sin_el
     t0 = 2 * v_u / g
     wt2 = w * t0 * t0
-    dx = wt2 * (s * v_e + c * v_s * v_e / v_u)
-    dy = wt2 * (c * (v_e * v_e / v_u - v_u / 3) - s * v_s)
-    first = (dx, dy, 0.0 * dx)
+    dx = wt2 * _sum_or_zero(xp, s * v_e, c * v_s * v_e / v_u)
+    dy = wt2 * _sum_or_zero(xp, c * v_e * v_e / v_u, -c * v_u / 3, -s * v_s)
     zero = 0.0 * v
     exact = uniform.landing((zero, zero, zero), (v_s, v_e, v_u), lat, g, w)
     return LaunchResult(
         range_m=v_h * t0,
         flight_time_s=t0,
-        right_first_m=dot(first, right),
-        downrange_first_m=dot(first, track),
+        right_first_m=_sum_or_zero(xp, dx * right[0], dy * right[1]),
+        downrange_first_m=_sum_or_zero(xp, dx * track[0], dy * track[1]),
         flight_time_first_s=t0 + w * c * v_e * t0 * t0 / v_u,
         right_exact_m=dot(exact.displacement_m, right),
         downrange_exact_m=dot(exact.displacement_m, track),

@@ -1,0 +1,347 @@
+"""The ``rotframe`` command line: Typer commands that parse, call the core, render.
+
+Every option arrives as text and is read by :mod:`rotframe.cli.parsing` (units,
+sweeps, latitudes); bad input of any kind ends in one line on stderr naming
+the option, exit status 2 (see :class:`RotframeGroup`).
+"""
+
+from __future__ import annotations
+
+import functools
+import inspect
+import os
+import sys
+from typing import Annotated, Optional
+
+import typer
+from typer.core import TyperGroup
+
+from . import parsing
+from .errors import INTERNAL_EXIT, USAGE_EXIT, InputError
+from .parsing import (ACCELERATION, ANGLE, ANGULAR_VELOCITY, LENGTH, MASS, SPEED, TIME, parse_azimuth,
+                      parse_latitude, parse_sweep, parse_vector, quantity_parser)
+
+
+class RotframeGroup(TyperGroup):
+    """Runs the app and owns the one error path.
+
+    Click's usage errors and our InputError become ``rotframe CMD: error: …``
+    on one line with exit status 2; anything unexpected is exit status 1 with a
+    short message (the traceback only with ``--debug``).
+    """
+
+    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+        args = list(sys.argv[1:] if args is None else args)
+        debug = "--debug" in args
+        args = [a for a in args if a != "--debug"]
+        prog_name = prog_name or "rotframe"
+        try:
+            rv = super().main(args=args, prog_name=prog_name, complete_var=complete_var, standalone_mode=False,
+                              **extra)
+        except InputError as error:
+            _fail(_command_name(args), str(error))
+        except typer._click.exceptions.UsageError as error:  # missing/unknown options, bad choices
+            command = error.ctx.command_path if error.ctx else prog_name
+            _fail(None, error.format_message(), prefix=command)
+        except typer._click.exceptions.ClickException as error:
+            _fail(None, error.format_message(), prefix=prog_name)
+        except typer.Abort:
+            sys.stderr.write(f"{prog_name}: aborted\n")
+            sys.exit(INTERNAL_EXIT)
+        except Exception as error:  # an internal failure, not the user's
+            if debug:
+                raise
+            sys.stderr.write(f"{prog_name}: internal error: {type(error).__name__}: {error} "
+                             "(run again with --debug for the traceback)\n")
+            sys.exit(INTERNAL_EXIT)
+        sys.exit(rv if isinstance(rv, int) else 0)
+
+
+def _command_name(args) -> str | None:
+    for arg in args:
+        if not arg.startswith("-"):
+            return arg
+    return None
+
+
+def _fail(command, message, prefix=None):
+    head = prefix or ("rotframe " + command if command else "rotframe")
+    sys.stderr.write(f"{head}: error: {' '.join(str(message).split())}\n")
+    sys.exit(USAGE_EXIT)
+
+
+def _quiet_broken_pipe():
+    # The reader went away (`rotframe … | head`): stop quietly, as Unix tools do.
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    sys.exit(0)
+
+
+app = typer.Typer(
+    cls=RotframeGroup,
+    pretty_exceptions_enable=False,
+    name="rotframe",
+    help="Dynamics on the rotating Earth: Coriolis deflection of falling and thrown bodies, projectiles, "
+         "the Foucault pendulum, the plumb line and fictitious forces. Local frame: x south, y east, z up.",
+    no_args_is_help=True,
+    add_completion=True,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+
+def _version(value: bool):
+    if value:
+        from rotframe import __version__
+
+        sys.stdout.write(f"rotframe {__version__}\n")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: Annotated[bool, typer.Option("--version", callback=_version, is_eager=True,
+                                          help="Print the version and exit.")] = False,
+    debug: Annotated[bool, typer.Option("--debug", help="Show the traceback of an internal error.")] = False,
+):
+    """rotframe: calculator for dynamics in rotating frames."""
+
+
+# ── shared options ──────────────────────────────────────────────────────────
+
+LatOption = Annotated[str, typer.Option("--lat", metavar="LAT",
+                                        help="Latitude: 45, -33.87, 45N, 33.87S, 48°51'24\"N, 48d51m24sN; "
+                                             "sweep with a,b,c or START:STOP:STEP.")]
+GOption = Annotated[str, typer.Option("--g", metavar="G", help="Gravity in m/s² (or with a unit).")]
+OmegaOption = Annotated[str, typer.Option("--omega", metavar="OMEGA",
+                                          help="Earth's rotation rate in rad/s (sidereal, IERS).")]
+DEFAULT_G = "9.80665"
+DEFAULT_OMEGA = "7.292115e-5"
+
+
+def _complete_azimuth(incomplete: str):
+    return [p for p in parsing.COMPASS_POINTS if p.startswith(incomplete.upper())]
+
+
+_OUTPUT_PARAMETERS = [
+    inspect.Parameter("json_output", inspect.Parameter.KEYWORD_ONLY, default=False,
+                      annotation=Annotated[bool, typer.Option("--json", help="JSON Lines, one object per case.")]),
+    inspect.Parameter("csv_output", inspect.Parameter.KEYWORD_ONLY, default=False,
+                      annotation=Annotated[bool, typer.Option("--csv", help="CSV with a header line.")]),
+    inspect.Parameter("plain_output", inspect.Parameter.KEYWORD_ONLY, default=False,
+                      annotation=Annotated[bool, typer.Option("--plain", help="key<TAB>value lines.")]),
+    inspect.Parameter("digits", inspect.Parameter.KEYWORD_ONLY, default=3,
+                      annotation=Annotated[int, typer.Option("--digits", min=1, max=17, metavar="N",
+                                                             help="Significant digits in tables.")]),
+]
+
+
+def command(name: str, help_text: str):
+    """Register ``fn`` (returning one Report or a list) with the shared output options."""
+
+    def decorate(fn):
+        signature = inspect.signature(fn, eval_str=True)  # annotations are strings here
+
+        @functools.wraps(fn)
+        def run(**kwargs):
+            output = {p.name: kwargs.pop(p.name) for p in _OUTPUT_PARAMETERS}
+            chosen = [flag for flag, on in (("json", output["json_output"]), ("csv", output["csv_output"]),
+                                            ("plain", output["plain_output"])) if on]
+            if len(chosen) > 1:
+                raise InputError("--" + chosen[1], "choose one of --json, --csv and --plain")
+            reports = fn(**kwargs)
+            from .render import emit
+
+            try:
+                for report in reports if isinstance(reports, list) else [reports]:
+                    emit(report, chosen[0] if chosen else "table", output["digits"])
+                sys.stdout.flush()
+            except BrokenPipeError:
+                _quiet_broken_pipe()
+
+        run.__signature__ = signature.replace(parameters=[*signature.parameters.values(), *_OUTPUT_PARAMETERS])
+        run.__annotations__ = {p.name: p.annotation for p in run.__signature__.parameters.values()}
+        return app.command(name, help=help_text)(run)
+
+    return decorate
+
+
+def _lat(text: str, option: str = "--lat"):
+    return parse_sweep(text, option, parse_latitude)
+
+
+def _quantity(text: str, option: str, kind):
+    return parse_sweep(text, option, quantity_parser(kind))
+
+
+def _constants(g: str, omega: str):
+    return _quantity(g, "--g", ACCELERATION), _quantity(omega, "--omega", ANGULAR_VELOCITY)
+
+
+def _require(value, option: str, ok, accepted: str):
+    """Range checks with the option's name, on one value or each of a sweep."""
+    for v in value if isinstance(value, list) else [value]:
+        if not ok(v):
+            raise InputError(option, f"{v:g} is out of range; expected {accepted}")
+
+
+def _positive(value, option: str, what: str):
+    _require(value, option, lambda v: v > 0, f"{what} > 0")
+
+
+# ── commands ────────────────────────────────────────────────────────────────
+
+
+@command("fall", "Body dropped from rest at --height (mex61, mex63): east and south deflection.")
+def fall_command(
+    height: Annotated[str, typer.Option("--height", metavar="H", help="Drop height (100, 100ft, 0.3 km).")],
+    lat: LatOption,
+    g: GOption = DEFAULT_G,
+    omega: OmegaOption = DEFAULT_OMEGA,
+):
+    from .commands import fall_report
+
+    h = _quantity(height, "--height", LENGTH)
+    _positive(h, "--height", "a height")
+    g_value, omega_value = _constants(g, omega)
+    _positive(g_value, "--g", "an acceleration")
+    return fall_report(h, _lat(lat), g_value, omega_value)
+
+
+@command("launch", "Projectile fired at --speed and --angle toward --azimuth (mex65, mex66), or thrown "
+                   "straight up to --height (mex62).")
+def launch_command(
+    lat: LatOption,
+    speed: Annotated[Optional[str], typer.Option("--speed", metavar="V", help="Launch speed (100, 300km/h).")] = None,
+    angle: Annotated[Optional[str], typer.Option("--angle", metavar="A",
+                                                 help="Elevation in degrees, 0 < A ≤ 90 (90: vertical).")] = None,
+    azimuth: Annotated[str, typer.Option("--azimuth", metavar="Z", autocompletion=_complete_azimuth,
+                                         help="Degrees clockwise from north, or a compass point (N, ENE, …).")]
+    = "90",
+    height: Annotated[Optional[str], typer.Option("--height", metavar="H",
+                                                  help="Thrown straight up to this height (mex62).")] = None,
+    g: GOption = DEFAULT_G,
+    omega: OmegaOption = DEFAULT_OMEGA,
+):
+    from .commands import launch_report, vertical_report
+
+    g_value, omega_value = _constants(g, omega)
+    _positive(g_value, "--g", "an acceleration")
+    latitude = _lat(lat)
+    if height is not None:
+        if speed is not None or angle is not None:
+            raise InputError("--height", "give either --height (vertical throw) or --speed with --angle, not both")
+        h = _quantity(height, "--height", LENGTH)
+        _positive(h, "--height", "a height")
+        return vertical_report(latitude, g_value, omega_value, height=h)
+    if speed is None:
+        raise InputError("--speed", "missing: give --speed V with --angle A, or --height H for a vertical throw")
+    v = _quantity(speed, "--speed", SPEED)
+    _positive(v, "--speed", "a speed")
+    if angle is None:
+        raise InputError("--angle", "missing: give the elevation in degrees, 0 < A ≤ 90")
+    elevation = _quantity(angle, "--angle", ANGLE)
+    _require(elevation, "--angle", lambda a: 0 < a <= 90, "an elevation in (0°, 90°]")
+    if elevation == 90.0:
+        return vertical_report(latitude, g_value, omega_value, speed=v)
+    return launch_report(v, elevation, parse_sweep(azimuth, "--azimuth", parse_azimuth), latitude, g_value,
+                         omega_value)
+
+
+@command("range", "Range of a projectile and its change by the Coriolis force (mex65, mex66).")
+def range_command(
+    speed: Annotated[str, typer.Option("--speed", metavar="V", help="Launch speed (100, 300km/h).")],
+    lat: LatOption,
+    angle: Annotated[str, typer.Option("--angle", metavar="A", help="Elevation in degrees, 0 < A ≤ 90.")] = "45",
+    azimuth: Annotated[str, typer.Option("--azimuth", metavar="Z", autocompletion=_complete_azimuth,
+                                         help="Degrees clockwise from north, or a compass point.")] = "90",
+    g: GOption = DEFAULT_G,
+    omega: OmegaOption = DEFAULT_OMEGA,
+):
+    from .commands import launch_report
+
+    v = _quantity(speed, "--speed", SPEED)
+    _positive(v, "--speed", "a speed")
+    elevation = _quantity(angle, "--angle", ANGLE)
+    _require(elevation, "--angle", lambda a: 0 < a <= 90, "an elevation in (0°, 90°]")
+    g_value, omega_value = _constants(g, omega)
+    _positive(g_value, "--g", "an acceleration")
+    return launch_report(v, elevation, parse_sweep(azimuth, "--azimuth", parse_azimuth), _lat(lat), g_value,
+                         omega_value, command="range")
+
+
+@command("foucault", "Foucault pendulum (mex64): swing, precession rate and sense, turn of the swing plane.")
+def foucault_command(
+    length: Annotated[str, typer.Option("--length", metavar="L", help="Pendulum length (67, 220ft).")],
+    lat: LatOption,
+    amplitude: Annotated[Optional[str], typer.Option("--amplitude", metavar="X0",
+                                                     help="Release displacement x₀ (default L/20).")] = None,
+    duration: Annotated[Optional[str], typer.Option("--duration", metavar="T",
+                                                    help="Time for the plane's turn (default one sidereal "
+                                                         "day; 24h, 90min).")] = None,
+    g: GOption = DEFAULT_G,
+    omega: OmegaOption = DEFAULT_OMEGA,
+):
+    from .commands import foucault_report
+
+    length_value = _quantity(length, "--length", LENGTH)
+    _positive(length_value, "--length", "a length")
+    amplitude_value = None if amplitude is None else _quantity(amplitude, "--amplitude", LENGTH)
+    if amplitude_value is not None:
+        _positive(amplitude_value, "--amplitude", "a displacement")
+    duration_value = None if duration is None else _quantity(duration, "--duration", TIME)
+    if duration_value is not None:
+        _require(duration_value, "--duration", lambda t: t >= 0, "a time ≥ 0")
+    g_value, omega_value = _constants(g, omega)
+    _positive(g_value, "--g", "an acceleration")
+    return foucault_report(length_value, _lat(lat), amplitude_value, duration_value, g_value, omega_value)
+
+
+@command("plumb", "Plumb line (mex170): its angle from the direction to the centre, and the largest one.")
+def plumb_command(
+    lat: Annotated[str, typer.Option("--lat", metavar="LAT", help="Latitude (default 45).")] = "45",
+    g: Annotated[str, typer.Option("--g", metavar="G", help="Pure gravitation g₀ in m/s².")] = DEFAULT_G,
+    omega: OmegaOption = DEFAULT_OMEGA,
+    radius: Annotated[str, typer.Option("--radius", metavar="R", help="Earth radius (default 6.371e6 m).")]
+    = "6.371e6",
+):
+    from .commands import plumb_report
+
+    g_value, omega_value = _constants(g, omega)
+    _positive(g_value, "--g", "an acceleration")
+    radius_value = _quantity(radius, "--radius", LENGTH)
+    _positive(radius_value, "--radius", "a radius")
+    return plumb_report(_lat(lat), g_value, omega_value, radius_value)
+
+
+@command("forces", "Coriolis and centrifugal accelerations (and forces, with --mass) in the local frame (mln22).")
+def forces_command(
+    lat: LatOption,
+    velocity: Annotated[str, typer.Option("--velocity", metavar="VS,VE,VU",
+                                          help="Velocity south,east,up in m/s (units allowed per part).")],
+    position: Annotated[str, typer.Option("--position", metavar="X,Y,Z",
+                                          help="Position south,east,up from the local origin, m.")] = "0,0,0",
+    mass: Annotated[Optional[str], typer.Option("--mass", metavar="M", help="Mass (2, 500g) for forces in N.")]
+    = None,
+    omega: OmegaOption = DEFAULT_OMEGA,
+):
+    from .commands import forces_report
+
+    mass_value = None
+    if mass is not None:
+        mass_value = parsing.parse_quantity(mass, "--mass", MASS)
+        _positive(mass_value, "--mass", "a mass")
+    return forces_report(_lat(lat), parse_vector(velocity, "--velocity", SPEED),
+                         parse_vector(position, "--position", LENGTH), mass_value,
+                         _quantity(omega, "--omega", ANGULAR_VELOCITY))
+
+
+@command("demo", "Every seed problem with the seed's own numbers, in tables (mex61 … mex170, mln22).")
+def demo_command():
+    from .demo import demo_reports
+
+    return demo_reports()
+
+
+def main():
+    """Console-script entry point."""
+    app()

@@ -1,0 +1,297 @@
+"""The one renderer: Rich tables for people, JSON Lines, CSV and plain text for programs.
+
+Values arrive in SI; here they get readable units (nm … km chosen per value),
+significant digits and directions in words. Machine formats keep full float
+precision (``repr``), SI keys, and map non-finite numbers to null/empty.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+from typing import Callable
+
+from .report import Report
+
+DEFAULT_DIGITS = 3
+
+
+def significant(value: float, digits: int) -> str:
+    """``value`` to ``digits`` significant digits, without exponent for ordinary sizes."""
+    if value == 0:
+        return "0"
+    if not math.isfinite(value):
+        return "—" if math.isnan(value) else ("∞" if value > 0 else "−∞")
+    exponent = math.floor(math.log10(abs(value)))
+    if exponent >= 6 or exponent < -4:
+        return f"{value:.{digits - 1}e}"
+    decimals = max(digits - 1 - exponent, 0)
+    return f"{value:.{decimals}f}"
+
+
+_LENGTH_UNITS = [(1e3, "km"), (1.0, "m"), (1e-2, "cm"), (1e-3, "mm"), (1e-6, "µm"), (1e-9, "nm")]
+
+
+def length(value: float, digits: int) -> str:
+    """A length in the unit that suits it: 0.0155 → '1.55 cm'."""
+    if value == 0 or not math.isfinite(value):
+        return f"{significant(value, digits)} m"
+    size = abs(value)
+    for factor, unit in _LENGTH_UNITS:
+        rounded = float(significant(size / factor, digits))
+        if rounded >= 1:
+            return f"{significant(value / factor, digits)} {unit}"
+    return f"{significant(value, digits)} m"
+
+
+def directed(positive: str, negative: str) -> Callable[[float, int], str]:
+    """Format a signed length as magnitude plus direction: '1.55 cm east', '3 mm west'."""
+
+    def fmt(value: float, digits: int) -> str:
+        if value == 0 or not math.isfinite(value):
+            return length(value, digits) if not math.isnan(value) else "—"
+        return f"{length(abs(value), digits)} {positive if value > 0 else negative}"
+
+    return fmt
+
+
+def unit(symbol: str) -> Callable[[float, int], str]:
+    return lambda value, digits: f"{significant(value, digits)} {symbol}"
+
+
+def duration(value: float, digits: int) -> str:
+    if value is None or not math.isfinite(value):
+        return "none" if value is None or math.isinf(value) else "—"
+    text = f"{significant(value, max(digits, 4))} s"
+    if abs(value) >= 3600:
+        text += f" ({significant(value / 3600, digits)} h)"
+    return text
+
+
+def hours(value, digits: int) -> str:
+    if value is None or not math.isfinite(value):
+        return "none (no precession)"
+    return f"{significant(value, max(digits, 4))} h"
+
+
+def latitude(value: float, digits: int) -> str:
+    """Latitudes as typed (up to 6 decimals), hemisphere in words: '33.87° S'."""
+    if value == 0:
+        return "0° (equator)"
+    text = f"{abs(value):.6f}".rstrip("0").rstrip(".")
+    return f"{text}° {'N' if value > 0 else 'S'}"
+
+
+def degrees(value: float, digits: int) -> str:
+    return f"{significant(value, digits)}°"
+
+
+def exact_number(value: float, digits: int) -> str:
+    """Constants are shown as given (ω = 7.292115e-05 rad/s), not rounded."""
+    return repr(float(value))
+
+
+def relative_difference(approx, exact) -> str:
+    if approx is None or exact is None:
+        return ""
+    if exact == 0:
+        return "0" if approx == 0 else "—"
+    return f"{abs(approx / exact - 1):.1e}"
+
+
+# ── machine formats ─────────────────────────────────────────────────────────
+
+
+def _json_value(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def write_json(report: Report, out) -> None:
+    for i in range(report.count):
+        record = {"command": report.command}
+        record.update((k, _json_value(v)) for k, v in report.record(i).items())
+        record["warnings"] = report.warnings(i)
+        out.write(json.dumps(record, ensure_ascii=False, allow_nan=False) + "\n")
+
+
+def _csv_cell(value) -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return ""
+    text = repr(value) if isinstance(value, float) else str(value)
+    if any(ch in text for ch in ',"\n'):
+        text = '"' + text.replace('"', '""') + '"'
+    return text
+
+
+def write_csv(report: Report, out) -> None:
+    keys = list(report.columns)
+    out.write(",".join(keys + ["warnings"]) + "\n")
+    for i in range(report.count):
+        cells = [_csv_cell(report.value(k, i)) for k in keys]
+        cells.append(_csv_cell("; ".join(report.warnings(i))))
+        out.write(",".join(cells) + "\n")
+
+
+def write_plain(report: Report, out) -> None:
+    for i in range(report.count):
+        if i:
+            out.write("\n")
+        out.write(f"command\t{report.command}\n")
+        for key, value in report.record(i).items():
+            out.write(f"{key}\t{_csv_cell(value) if isinstance(value, float) else value}\n")
+        for warning in report.warnings(i):
+            out.write(f"warning\t{warning}\n")
+
+
+# ── tables for people ───────────────────────────────────────────────────────
+
+
+def _console(out):
+    from rich.console import Console
+
+    # A terminal wraps at its width; a file or pipe gets lines long enough not
+    # to wrap a sweep table (COLUMNS, if set, still wins).
+    is_tty = hasattr(out, "isatty") and out.isatty()
+    width = None if is_tty or os.environ.get("COLUMNS") else 160
+    return Console(file=out, highlight=False, soft_wrap=False, width=width)
+
+
+def given(symbol: str = "") -> Callable[[float, int], str]:
+    """An input as it was given, shortest exact form: 9.8 m/s², 100 m, 7.292115e-05 rad/s."""
+
+    def fmt(value: float, digits: int) -> str:
+        text = _shortest(value)
+        if not symbol or symbol == "°":
+            return text + symbol
+        return f"{text} {symbol}"
+
+    return fmt
+
+
+def _shortest(value: float) -> str:
+    text = f"{value:.15g}"
+    return "0" if text == "-0" else text
+
+
+def given_vector(symbol: str) -> Callable:
+    return lambda vector, digits: ", ".join(_shortest(v) for v in vector) + f" {symbol}"
+
+
+def _inputs_table(report: Report, digits: int, keys=None):
+    from rich import box
+    from rich.table import Table
+
+    table = Table(show_header=False, box=box.SIMPLE_HEAD, padding=(0, 1), pad_edge=False, show_edge=False)
+    table.add_column(style="bold")
+    table.add_column()
+    for label, key, fmt in report.inputs:
+        if keys is None or key in keys:
+            table.add_row(label, fmt(report.value(key, 0), digits))
+    return table
+
+
+def _results_table(report: Report, digits: int):
+    from rich import box
+    from rich.table import Table
+
+    present = {which: any(getattr(r, which) for r in report.rows) for which in ("first", "second", "exact")}
+    compare = present["exact"] and (present["first"] or present["second"])
+    table = Table(box=box.SIMPLE_HEAD, padding=(0, 1), pad_edge=False, show_edge=False)
+    table.add_column("quantity", style="bold")
+    headers = {"first": report.first_label, "second": report.second_label, "exact": "exact"}
+    for which in ("first", "second", "exact"):
+        if present[which]:
+            table.add_column(headers[which], justify="right")
+    if compare:
+        table.add_column("vs exact", justify="right")
+        table.caption = "vs exact: relative difference |approx/exact − 1| of the highest order shown"
+        table.caption_justify = "left"
+    for row in report.rows:
+        cells, values = [row.label], {}
+        for which in ("first", "second", "exact"):
+            if not present[which]:
+                continue
+            key = getattr(row, which)
+            values[which] = report.value(key, 0) if key else None
+            cells.append(row.fmt(values[which], digits) if key else "")
+        if compare:
+            approx = values.get("second") if values.get("second") is not None else values.get("first")
+            cells.append(relative_difference(approx, values.get("exact")))
+        table.add_row(*cells)
+    return table
+
+
+def _extra_table(header, rows):
+    from rich import box
+    from rich.table import Table
+
+    table = Table(box=box.SIMPLE_HEAD, padding=(0, 1), pad_edge=False, show_edge=False)
+    for i, name in enumerate(header):
+        table.add_column(name, justify="left" if i == 0 else "right", style="bold" if i == 0 else None)
+    for row in rows:
+        table.add_row(*row)
+    return table
+
+
+def _sweep_table(report: Report, digits: int):
+    from rich import box
+    from rich.table import Table
+
+    table = Table(box=box.SIMPLE_HEAD, padding=(0, 1), pad_edge=False, show_edge=False)
+    for header, _key, _fmt in report.sweep_columns:
+        table.add_column(header, justify="right")
+    for i in range(report.count):
+        table.add_row(*(fmt(report.value(key, i), digits) for _h, key, fmt in report.sweep_columns))
+    return table
+
+
+def write_table(report: Report, out, digits: int) -> None:
+    from rich.text import Text
+
+    console = _console(out)
+    console.print(Text(report.title, style="bold"))
+    if report.count == 1 and not report.swept:
+        tables = [_inputs_table(report, digits)] + ([_results_table(report, digits)] if report.rows else [])
+    else:
+        fixed = [key for _label, key, _fmt in report.inputs if key not in report.swept]
+        tables = ([_inputs_table(report, digits, keys=fixed)] if fixed else []) + [_sweep_table(report, digits)]
+    tables += [_extra_table(header, rows) for header, rows in report.extra_tables]
+    for table in tables:
+        console.print(table)
+        console.print()
+    if report.model:
+        console.print(Text(report.model, style="dim"))
+    console.print()
+
+
+def emit(report: Report, fmt: str, digits: int = DEFAULT_DIGITS, out=None, err=None) -> None:
+    """Write the report to stdout in ``fmt`` and its warnings to stderr."""
+    out = out or sys.stdout
+    err = err or sys.stderr
+    writer = {"json": write_json, "csv": write_csv, "plain": write_plain}.get(fmt)
+    if writer:
+        writer(report, out)
+    else:
+        write_table(report, out, digits)
+    for check in report.checks:
+        hits = check_hits(report, check)
+        if not hits:
+            continue
+        first = hits[0]
+        message = check.template.format(value=report.value(check.key, first) if check.key else None)
+        scope = f" (in {len(hits)} of {report.count} cases; first: case {first + 1})" if report.count > 1 else ""
+        err.write(f"rotframe {report.command}: warning: {message}{scope}\n")
+
+
+def check_hits(report: Report, check) -> list[int]:
+    """Indices of the cases a warning applies to."""
+    when = check.when
+    if not hasattr(when, "__len__"):
+        return list(range(report.count)) if bool(when) else []
+    import numpy as np
+
+    return np.flatnonzero(np.asarray(when)).tolist()
