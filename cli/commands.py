@@ -19,7 +19,7 @@ AMPLITUDE_LIMIT = 0.1  # Foucault: x₀/L above this is not a small swing
 DEFAULT_AMPLITUDE_FRACTION = 0.05  # Foucault: default x₀ = L/20
 
 MODEL_FIRST = "first order in ω"
-MODEL_UNIFORM = "exact = uniform model r̈ = −g ẑ − 2ω⃗×ṙ − ω⃗×(ω⃗×r), solved in closed form"
+MODEL_UNIFORM = "exact: uniform model r̈ = −g ẑ − 2ω⃗×ṙ − ω⃗×(ω⃗×r), solved in closed form"
 
 
 @contextlib.contextmanager
@@ -37,6 +37,11 @@ def _earth_radius():
     from rotframe.core.constants import EARTH_MEAN_RADIUS_M
 
     return EARTH_MEAN_RADIUS_M
+
+
+def _no_landing_check(time_exact) -> Check:
+    return Check(time_exact != time_exact,  # NaN: the solver found no return to the ground
+                 "the exact solution never returns to the ground (the rotation carries the body away)")
 
 
 def _perturbation_check(omega_t) -> Check:
@@ -80,6 +85,7 @@ def fall_report(height, lat, g, omega) -> Report:
         swept=swept,
         checks=[
             _perturbation_check(r.perturbation),
+            _no_landing_check(r.fall_time_exact_s),
             Check(values["height_m"] > FLAT_EARTH_FRACTION * _earth_radius(),
                   "height {value:.4g} m exceeds 1% of the Earth's radius: flat, uniform gravity is strained",
                   "height_m"),
@@ -133,6 +139,7 @@ def launch_report(speed, angle, azimuth, lat, g, omega, command="launch") -> Rep
     longer = fmt.directed("longer", "shorter")
     checks = [
         _perturbation_check(r.perturbation),
+        _no_landing_check(r.flight_time_exact_s),
         Check(r.range_m > FLAT_EARTH_FRACTION * _earth_radius(),
               "range {value:.4g} m exceeds 1% of the Earth's radius: flat, uniform gravity is strained", "range_m"),
     ]
@@ -219,6 +226,7 @@ def vertical_report(lat, g, omega, height=None, speed=None) -> Report:
         swept=swept,
         checks=[
             _perturbation_check(r.perturbation),
+            _no_landing_check(r.flight_time_exact_s),
             Check(r.apex_height_m > FLAT_EARTH_FRACTION * _earth_radius(),
                   "height {value:.4g} m exceeds 1% of the Earth's radius: flat, uniform gravity is strained",
                   "apex_height_m"),
@@ -335,9 +343,9 @@ def plumb_report(lat, g, omega, radius) -> Report:
     return Report(
         command="plumb",
         title="What is vertical? The plumb line (mex170)",
-        model="ε: angle of the plumb line from the direction to the Earth's centre, S/N: the side the bob hangs "
-              "to (toward the equator); tan ε = ω²R sin λ cos λ / (g₀ − ω²R cos²λ), first order "
-              "ε ≈ (ω²R/g₀) sin λ cos λ; --g is pure gravitation g₀",
+        model="ε: plumb line vs the direction to the centre, S/N: the side the bob hangs to (toward the equator)\n"
+              "tan ε = ω²R sin λ cos λ / (g₀ − ω²R cos²λ), first order ε ≈ (ω²R/g₀) sin λ cos λ; "
+              "--g is pure gravitation g₀",
         first_label="1st order in ω²R/g₀",
         columns=columns,
         count=count,
@@ -392,8 +400,8 @@ def forces_report(lat, velocity, position, mass, omega) -> Report:
     return Report(
         command="forces",
         title="Fictitious forces in the local frame (mln22)",
-        model="m a = F − m ω̇⃗×r − 2m ω⃗×v − m ω⃗×(ω⃗×r) − m A⃗; ω⃗ = ω(−cos λ, 0, sin λ), x south, y east, z up; "
-              "r from the local origin (its own centripetal acceleration is in g)",
+        model="m a = F − m ω̇⃗×r − 2m ω⃗×v − m ω⃗×(ω⃗×r) − m A⃗ with ω⃗ = ω(−cos λ, 0, sin λ); x south, y east, z up\n"
+              "r is measured from the local origin, whose own centripetal acceleration is part of g",
         columns=columns,
         count=count,
         swept=swept,

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from .errors import InputError
 
-MAX_CASES = 10_000_000
+MAX_CASES = 2_000_000  # one core call; ~15 float columns of this fit well under 1 GiB
 
 _NUMBER = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
 _BARE_NUMBER = re.compile(rf"^\s*{_NUMBER}\s*$")

@@ -208,8 +208,6 @@ def _results_table(report: Report, digits: int):
             table.add_column(headers[which], justify="right")
     if compare:
         table.add_column("vs exact", justify="right")
-        table.caption = "vs exact: relative difference |approx/exact − 1| of the highest order shown"
-        table.caption_justify = "left"
     for row in report.rows:
         cells, values = [row.label], {}
         for which in ("first", "second", "exact"):
@@ -249,9 +247,17 @@ def _sweep_table(report: Report, digits: int):
     return table
 
 
+MAX_TABLE_ROWS = 10_000
+
+
 def write_table(report: Report, out, digits: int) -> None:
     from rich.text import Text
 
+    if report.count > MAX_TABLE_ROWS:
+        from .errors import InputError
+
+        raise InputError("sweep", f"{report.count} cases are too many for a table (at most {MAX_TABLE_ROWS}); "
+                                  "use --csv, --json or --plain")
     console = _console(out)
     console.print(Text(report.title, style="bold"))
     if report.count == 1 and not report.swept:
@@ -265,6 +271,8 @@ def write_table(report: Report, out, digits: int) -> None:
         console.print()
     if report.model:
         console.print(Text(report.model, style="dim"))
+    if report.count == 1 and any(r.exact and (r.first or r.second) for r in report.rows):
+        console.print(Text("vs exact: |approximation/exact − 1| for the highest order shown", style="dim"))
     console.print()
 
 

@@ -1,0 +1,1 @@
+complete --command rotframe --no-files --arguments "(env _ROTFRAME_COMPLETE=complete_fish _TYPER_COMPLETE_FISH_ACTION=get-args _TYPER_COMPLETE_ARGS=(commandline -cp) rotframe)" --condition "env _ROTFRAME_COMPLETE=complete_fish _TYPER_COMPLETE_FISH_ACTION=is-args _TYPER_COMPLETE_ARGS=(commandline -cp) rotframe"

@@ -1,0 +1,64 @@
+"""Run the README's ``console`` examples and check or rewrite their output.
+
+    python scripts/readme_examples.py          # rewrite README.md in place
+    python scripts/readme_examples.py --check  # exit 1 if any output differs
+
+Each block is ```console, a ``$ command`` line, then its output. Commands run
+in bash (pipes and jq allowed) with the ``rotframe`` installed next to this
+Python on PATH, NO_COLOR set and COLUMNS unset; trailing spaces are dropped.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+README = pathlib.Path(__file__).resolve().parent.parent / "README.md"
+BLOCK = re.compile(r"```console\n(?P<body>.*?)```", re.DOTALL)
+
+
+def environment() -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if k not in ("COLUMNS", "LINES", "FORCE_COLOR")}
+    env["NO_COLOR"] = "1"
+    env["PATH"] = os.path.dirname(sys.executable) + os.pathsep + env.get("PATH", "")
+    return env
+
+
+def normalize(text: str) -> str:
+    return "\n".join(line.rstrip() for line in text.rstrip().splitlines())
+
+
+def run(command: str) -> str:
+    done = subprocess.run(["bash", "-o", "pipefail", "-c", command], capture_output=True, text=True,
+                          env=environment(), timeout=120)
+    if done.returncode != 0:
+        raise RuntimeError(f"README example failed ({done.returncode}): {command}\n{done.stderr}")
+    return normalize(done.stdout)
+
+
+def examples(text: str):
+    """(command, shown output) for every console block."""
+    for match in BLOCK.finditer(text):
+        lines = match["body"].rstrip("\n").split("\n")
+        assert lines[0].startswith("$ "), f"console block must start with '$ ': {lines[0]!r}"
+        yield lines[0][2:], normalize("\n".join(lines[1:]))
+
+
+def rewritten(text: str) -> str:
+    def block(match):
+        command = match["body"].split("\n", 1)[0][2:]
+        return f"```console\n$ {command}\n{run(command)}\n```"
+
+    return BLOCK.sub(block, text)
+
+
+if __name__ == "__main__":
+    original = README.read_text(encoding="utf-8")
+    if "--check" in sys.argv:
+        bad = [cmd for cmd, shown in examples(original) if run(cmd) != shown]
+        print("\n".join(f"differs: {cmd}" for cmd in bad) or "all README examples match")
+        sys.exit(1 if bad else 0)
+    README.write_text(rewritten(original), encoding="utf-8")

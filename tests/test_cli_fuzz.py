@@ -1,0 +1,58 @@
+"""Property-based: whatever is typed into any option of any command, the exit
+status is 0 or 2 and there is never a traceback."""
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from rotframe.cli.app import app
+
+runner = CliRunner()
+
+BASE = {
+    "fall": {"--height": "100", "--lat": "45", "--g": "9.8", "--omega": "7.292115e-5", "--digits": "3"},
+    "launch": {"--speed": "100", "--angle": "45", "--azimuth": "90", "--lat": "45", "--g": "9.8",
+               "--omega": "7.3e-5"},
+    "launch-vertical": {"--height": "100", "--lat": "45", "--g": "9.8", "--omega": "7.3e-5"},
+    "range": {"--speed": "100", "--angle": "45", "--azimuth": "E", "--lat": "45", "--g": "9.8", "--omega": "7e-5"},
+    "foucault": {"--length": "67", "--lat": "48.85", "--amplitude": "3", "--duration": "24h", "--g": "9.8",
+                 "--omega": "7.3e-5"},
+    "plumb": {"--lat": "45", "--g": "9.81", "--omega": "7.3e-5", "--radius": "6.371e6"},
+    "forces": {"--lat": "45", "--velocity": "0,100,0", "--position": "0,0,0", "--mass": "1", "--omega": "7e-5"},
+}
+
+INTERESTING = ["", " ", "-", "--", "nan", "inf", "-inf", "1e999", "-0", "0", "1e-320", "90", "-90", "90.0000001",
+               "1,2,3", "1:2:0.5", "5:1:1", "1:2", ",", ":", "::", "1e5:1e6:1", "N", "NNE", "45°61'", "N45S",
+               "__import__('os')", "1;rm -rf /", "10 m", "10 s", "10 kg", "10 m/s", "2**999 m", "°", "1e3km",
+               "45d", "48 51 24 N", "0x1p3", "١٢", "½", "1_000", "\x00", "\n", "m", "-1e-5", "3e8"]
+
+values = st.one_of(
+    st.sampled_from(INTERESTING),
+    st.text(max_size=12),
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.integers(min_value=-10**6, max_value=10**6).map(str),
+)
+
+
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(command=st.sampled_from(sorted(BASE)), data=st.data())
+def test_any_option_value_exits_0_or_2_without_traceback(command, data):
+    options = dict(BASE[command])
+    option = data.draw(st.sampled_from(sorted(options)))
+    options[option] = data.draw(values)
+    fmt = data.draw(st.sampled_from(["--json", "--csv", "--plain", None]))
+    args = [command.split("-")[0]] + [f"{k}={v}" for k, v in options.items()] + ([fmt] if fmt else [])
+    result = runner.invoke(app, args)
+    assert result.exit_code in (0, 2), (args, result.stdout, result.stderr, result.exception)
+    assert "Traceback" not in result.stderr
+    if result.exit_code == 2:
+        assert result.stdout == ""
+        assert len(result.stderr.strip().splitlines()) == 1
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.text(max_size=8), max_size=5))
+def test_random_argument_lists(args):
+    result = runner.invoke(app, args)
+    assert result.exit_code in (0, 2), (args, result.stdout, result.stderr, result.exception)
+    assert "Traceback" not in result.stderr
