@@ -31,8 +31,13 @@ def add(*vectors):
 
 
 def latitude_sincos(xp, lat_deg):
-    """(sin λ, cos λ), exact at the equator and the poles."""
-    return sincos_deg(xp, lat_deg)
+    """(sin λ, cos λ) for |λ| ≤ 90°, exact at the equator and the poles.
+
+    sin(0) is 0 already; only cos(±90°) needs setting to 0 (it would be 6e-17).
+    A plain sin and cos are half the cost of the general quadrant reduction.
+    """
+    lam = xp.radians(lat_deg)
+    return xp.sin(lam), xp.where(abs(lat_deg) == 90, 0.0, xp.cos(lam))
 
 
 def axis_cross(s, c, v):

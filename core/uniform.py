@@ -27,19 +27,16 @@ from the flat-Earth time, to machine precision.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
-from ._backend import inputs, require, require_finite, require_latitude
+from ._backend import ScalarMath, inputs, require, require_finite, require_latitude
 from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
 from .frame import axis_cross, axis_cross2, latitude_sincos
 
 _EPS = 2.220446049250313e-16
 
-# Taylor coefficients of A(θ)/θ and B(θ)/θ² in powers of u = θ²; enough terms
-# that the series is exact to rounding for |θ| < 1.
-_A_COEFFS = []
-_B_COEFFS = []
-
-
+# Taylor coefficients in u = θ² of sin θ/θ, (1 − cos θ)/θ², A(θ)/θ and B(θ)/θ²:
+# twelve terms make each exact to rounding for |θ| < 1.
 def _factorial(n: int) -> int:
     out = 1
     for k in range(2, n + 1):
@@ -47,24 +44,45 @@ def _factorial(n: int) -> int:
     return out
 
 
-for _k in range(1, 13):
-    _A_COEFFS.append((-1) ** (_k + 1) * 2 * _k / _factorial(2 * _k + 1))
-for _m in range(2, 14):
-    _B_COEFFS.append((-1) ** _m * (2 * _m - 1) / _factorial(2 * _m))
+_SIN_COEFFS = [(-1) ** k / _factorial(2 * k + 1) for k in range(12)]
+_OMC_COEFFS = [(-1) ** k / _factorial(2 * k + 2) for k in range(12)]
+_A_COEFFS = [(-1) ** (k + 1) * 2 * k / _factorial(2 * k + 1) for k in range(1, 13)]
+_B_COEFFS = [(-1) ** m * (2 * m - 1) / _factorial(2 * m) for m in range(2, 14)]
+_SERIES = (_SIN_COEFFS, _OMC_COEFFS, _A_COEFFS, _B_COEFFS)
 
 
 def _horner(coeffs, u):
-    acc = 0.0 * u
-    for c in reversed(coeffs):
-        acc = acc * u + c
+    acc = coeffs[-1] + 0.0 * u
+    for c in reversed(coeffs[:-1]):
+        acc *= u  # in place on arrays: no temporaries
+        acc += c
     return acc
 
 
-def rotation_integrals(xp, theta):
+def _terms_needed(largest: float):
+    """Series terms that make all four functions exact to rounding for |θ| ≤ largest;
+    None when |θ| reaches 1 (then the closed forms are used)."""
+    if not largest < 1.0:
+        return None
+    for n in range(1, 12):
+        if all(abs(series[n] / series[0]) * largest ** (2 * n) < 0.5 * _EPS for series in _SERIES):
+            return n
+    return 12
+
+
+def _largest(xp, theta) -> float:
+    return abs(theta) if xp is ScalarMath else (float(xp.max(abs(theta))) if theta.size else 0.0)
+
+
+def rotation_integrals(xp, theta, terms=False):
     """A(θ) and B(θ) of the closed form, accurate to rounding for any θ."""
+    if terms is False:
+        terms = _terms_needed(_largest(xp, theta))
+    u = theta * theta
+    if terms is not None:  # the usual case: the series alone, only as long as needed
+        return theta * _horner(_A_COEFFS[:terms], u), u * _horner(_B_COEFFS[:terms], u)
     small = abs(theta) < 1.0
     safe = xp.where(small, 1.0, theta)  # keeps 0/0 out of the unused branch
-    u = theta * theta
     a_series = theta * _horner(_A_COEFFS, u)
     b_series = u * _horner(_B_COEFFS, u)
     sin_t, cos_t = xp.sin(safe), xp.cos(safe)
@@ -73,57 +91,96 @@ def rotation_integrals(xp, theta):
     return xp.where(small, a_series, a_direct), xp.where(small, b_series, b_direct)
 
 
-def _rotate_back(xp, s, c, theta, v):
-    """R(−θ) v = v − sin θ (n̂ × v) + (1 − cos θ) n̂ × (n̂ × v)."""
-    sin_t = xp.sin(theta)
-    one_minus_cos = 2.0 * xp.sin(0.5 * theta) ** 2
-    k1 = axis_cross(s, c, v)
-    k2 = axis_cross(s, c, k1)
-    return tuple(v[i] - sin_t * k1[i] + one_minus_cos * k2[i] for i in range(3))
+class _Angles:
+    """The t-dependent scalars of the closed form: θ = ωt, sin θ, 1 − cos θ, A(θ), B(θ).
+
+    For |θ| < 1 all four come from short Taylor series (cheaper than sin and cos
+    on large arrays, and exact to rounding); ``terms`` is their length.
+    """
+
+    __slots__ = ("theta", "sin", "one_minus_cos", "a", "b")
+
+    def __init__(self, xp, omega, t, terms=False):
+        theta = self.theta = omega * t
+        if terms is False:
+            terms = _terms_needed(_largest(xp, theta))
+        if terms is None:
+            self.sin = xp.sin(theta)
+            half = xp.sin(0.5 * theta)
+            self.one_minus_cos = 2.0 * half * half
+        else:
+            u = theta * theta
+            self.sin = theta * _horner(_SIN_COEFFS[:terms], u)
+            self.one_minus_cos = u * _horner(_OMC_COEFFS[:terms], u)
+        self.a, self.b = rotation_integrals(xp, theta, terms)
 
 
-@dataclass(frozen=True)
 class _Problem:
-    """Initial state and constants of one (possibly vectorized) uniform-model problem."""
+    """Initial state and constants; the t-independent vectors of the closed form
+    are computed on first use (a large problem solved in chunks never needs
+    them whole)."""
 
-    xp: object
-    s: object
-    c: object
-    g: object
-    omega: object
-    r0: tuple
-    v0: tuple
+    def __init__(self, xp, s, c, g, omega, r0, v0):
+        self.xp, self.s, self.c, self.g, self.omega, self.r0, self.v0 = xp, s, c, g, omega, r0, v0
+        self.terms = False  # series length for angles(); False: decide per call
 
-    @property
-    def rest_acceleration(self):
-        """a₀ = −g ẑ − ω² n̂ × (n̂ × r₀)."""
-        k2r = axis_cross2(self.s, self.c, self.r0)
-        w2 = self.omega * self.omega
+    @cached_property
+    def _k2r(self):
+        return axis_cross2(self.s, self.c, self.r0)
+
+    @cached_property
+    def a0(self):
+        """Acceleration at rest at r₀: −g ẑ − ω² n̂ × (n̂ × r₀)."""
+        w2, k2r = self.omega * self.omega, self._k2r
         return (-w2 * k2r[0], -w2 * k2r[1], -self.g - w2 * k2r[2])
 
-    def deviation(self, t):
-        """r(t) minus the flat-Earth parabola r₀ + v₀t − ½gẑt²."""
-        xp, s, c, w = self.xp, self.s, self.c, self.omega
-        theta = w * t
-        a_fn, b_fn = rotation_integrals(xp, theta)
-        sin_t = xp.sin(theta)
-        one_minus_cos = 2.0 * xp.sin(0.5 * theta) ** 2
-        kv = axis_cross(s, c, self.v0)
-        k2v = axis_cross(s, c, kv)
-        a0 = self.rest_acceleration
-        ka = axis_cross(s, c, a0)
-        k2a = axis_cross(s, c, ka)
-        w2 = w * w
-        k2r = axis_cross2(s, c, self.r0)
+    @cached_property
+    def centrifugal0(self):
+        w2 = self.omega * self.omega
+        return tuple(-0.5 * w2 * k for k in self._k2r)
+
+    @cached_property
+    def kv(self):
+        return axis_cross(self.s, self.c, self.v0)
+
+    @cached_property
+    def k2v(self):
+        return axis_cross(self.s, self.c, self.kv)
+
+    @cached_property
+    def ka(self):
+        return axis_cross(self.s, self.c, self.a0)
+
+    @cached_property
+    def k2a(self):
+        return axis_cross(self.s, self.c, self.ka)
+
+    @cached_property
+    def _b(self):
+        """v(t) = R(−θ) u with u = v₀ + t b, b = a₀ − ω n̂ × v₀."""
+        return tuple(self.a0[i] - self.omega * self.kv[i] for i in range(3))
+
+    @cached_property
+    def _vz(self):
+        """The z row of R(−θ) u: v_z = u_z + sin θ · c u_y − (1 − cos θ) · c (c u_z + s u_x)."""
+        s, c, v0, b = self.s, self.c, self.v0, self._b
+        return (v0[2], b[2], c * v0[1], c * b[1], c * (c * v0[2] + s * v0[0]), c * (c * b[2] + s * b[0]))
+
+    def angles(self, t) -> _Angles:
+        return _Angles(self.xp, self.omega, t, self.terms)
+
+    def deviation(self, t, axes=(0, 1, 2), angles=None):
+        """r(t) minus the flat-Earth parabola r₀ + v₀t − ½gẑt², for the given axes."""
+        q = angles or self.angles(t)
         t2 = t * t
         return tuple(
-            t * (-sin_t * kv[i] + one_minus_cos * k2v[i])
-            + t2 * (-0.5 * w2 * k2r[i] - a_fn * ka[i] + b_fn * k2a[i])
-            for i in range(3)
+            t * (q.one_minus_cos * self.k2v[i] - q.sin * self.kv[i])
+            + t2 * (self.centrifugal0[i] - q.a * self.ka[i] + q.b * self.k2a[i])
+            for i in axes
         )
 
-    def position(self, t):
-        dev = self.deviation(t)
+    def position(self, t, angles=None):
+        dev = self.deviation(t, angles=angles)
         flat = (
             self.r0[0] + self.v0[0] * t,
             self.r0[1] + self.v0[1] * t,
@@ -131,16 +188,24 @@ class _Problem:
         )
         return tuple(flat[i] + dev[i] for i in range(3))
 
-    def velocity(self, t):
-        theta = self.omega * t
-        kv = axis_cross(self.s, self.c, self.v0)
-        a0 = self.rest_acceleration
-        inner = tuple(self.v0[i] - theta * kv[i] + t * a0[i] for i in range(3))
-        return _rotate_back(self.xp, self.s, self.c, theta, inner)
+    def velocity(self, t, angles=None):
+        """v(t) = R(−θ)[(1 − θK)v₀ + t a₀]."""
+        q = angles or self.angles(t)
+        u = tuple(self.v0[i] + t * self._b[i] for i in range(3))
+        ku = axis_cross(self.s, self.c, u)
+        k2u = axis_cross(self.s, self.c, ku)
+        return tuple(u[i] - q.sin * ku[i] + q.one_minus_cos * k2u[i] for i in range(3))
+
+    def vertical_velocity(self, t, angles=None):
+        """v_z(t) alone, from the precomputed z row of R(−θ)."""
+        q = angles or self.angles(t)
+        uz0, uz1, y0, y1, m0, m1 = self._vz
+        return uz0 + t * uz1 + q.sin * (y0 + t * y1) - q.one_minus_cos * (m0 + t * m1)
 
     def acceleration(self, t):
         """The equation of motion evaluated on the solution (for Newton steps)."""
-        r, v = self.position(t), self.velocity(t)
+        q = self.angles(t)
+        r, v = self.position(t, q), self.velocity(t, q)
         kv = axis_cross(self.s, self.c, v)
         k2r = axis_cross2(self.s, self.c, r)
         w, w2 = self.omega, self.omega * self.omega
@@ -156,9 +221,13 @@ def _problem(position_m, velocity_m_s, lat_deg, g_m_s2, omega_rad_s, t_s=0.0):
     xp, x0, y0, z0, vx, vy, vz, lat, g, w, t = inputs(*position_m, *velocity_m_s, lat_deg, g_m_s2, omega_rad_s, t_s)
     require_latitude(xp, lat)
     require(xp, "g_m_s2", g, g > 0, "a finite number > 0")
-    for name, value in (("g_m_s2", g), ("omega_rad_s", w), ("position_m", x0), ("position_m", y0),
-                        ("position_m", z0), ("velocity_m_s", vx), ("velocity_m_s", vy), ("velocity_m_s", vz)):
-        require_finite(xp, name, value)
+    named = (("g_m_s2", g), ("omega_rad_s", w), ("position_m", x0), ("position_m", y0), ("position_m", z0),
+             ("velocity_m_s", vx), ("velocity_m_s", vy), ("velocity_m_s", vz))
+    # One pass over the sum first: it is finite when every term is (barring an
+    # overflow, which only sends us to the check that names the culprit).
+    if not xp.all(xp.isfinite(g + w + x0 + y0 + z0 + vx + vy + vz)):
+        for name, value in named:
+            require_finite(xp, name, value)
     s, c = latitude_sincos(xp, lat)
     return _Problem(xp, s, c, g, w, (x0, y0, z0), (vx, vy, vz)), t
 
@@ -194,7 +263,24 @@ class Landing:
     time_shift_s: object
     position_m: tuple
     displacement_m: tuple
-    velocity_m_s: tuple
+
+
+def _newton_small_rotation(xp, f_and_slope, curvature, start, max_iter=8):
+    """Plain Newton from the flat-Earth guess, for a small rotation (|θ| < 0.1).
+
+    There it converges quadratically, and the next error is bounded by
+    ``curvature`` × step² (curvature ≥ |f''|/2|f'|), so the loop can stop as
+    soon as that bound is below rounding, without a confirming evaluation.
+    Returns the root and whether every element converged.
+    """
+    x = start
+    for _ in range(max_iter):
+        f, slope = f_and_slope(x)
+        step = f / slope
+        x = x - step
+        if xp.all(curvature * (step * step) <= _EPS * abs(x)):
+            return x, True
+    return x, False
 
 
 def _safeguarded_newton(xp, f_and_slope, lo, hi, start, scale, max_iter=80):
@@ -237,21 +323,85 @@ def landing(
     away) the result is NaN.
     """
     problem, _t = _problem(position_m, velocity_m_s, lat_deg, g_m_s2, omega_rad_s)
-    xp, g = problem.xp, problem.g
-    z0, vz = problem.r0[2], problem.v0[2]
+    xp, z0, vz = problem.xp, problem.r0[2], problem.v0[2]
     require(xp, "position_m", z0, z0 >= 0, "on or above the ground (z >= 0)")
     require(xp, "velocity_m_s", vz, (z0 > 0) | (vz > 0), "upward when starting on the ground")
+    if xp is ScalarMath:
+        return _solve_landing(problem)
+    return _in_chunks(problem, _solve_landing, Landing)
+
+
+_CHUNK = 16384  # elements per pass: a few hundred KiB per array, so the many small steps run in cache
+
+
+def _in_chunks(problem, solve, result_type):
+    """``solve`` on slices of a large problem (about twice as fast as on whole
+    arrays, which spill out of the cache between the solver's many steps)."""
+    xp = problem.xp
+    fields = (problem.s, problem.c, problem.g, problem.omega, *problem.r0, *problem.v0)
+    shape = xp.broadcast_shapes(*(xp.shape(f) for f in fields))
+    size = int(xp.prod(shape)) if shape else 1
+    if size <= 2 * _CHUNK:
+        return solve(problem)
+    flat = [xp.broadcast_to(f, shape).ravel() for f in fields]
+    parts = []
+    for start in range(0, size, _CHUNK):
+        s, c, g, w, x0, y0, z0, vx, vy, vz = (f[start:start + _CHUNK] for f in flat)
+        parts.append(solve(_Problem(xp, s, c, g, w, (x0, y0, z0), (vx, vy, vz))))
+
+    def joined(values):
+        if isinstance(values[0], tuple):
+            return tuple(joined([v[i] for v in values]) for i in range(len(values[0])))
+        out = xp.empty(size)
+        for k, value in enumerate(values):
+            out[k * _CHUNK:(k + 1) * _CHUNK] = value
+        return out.reshape(shape)
+
+    names = [f for f in result_type.__dataclass_fields__]
+    return result_type(**{name: joined([getattr(part, name) for part in parts]) for name in names})
+
+
+def _solve_landing(problem) -> Landing:
+    xp, g = problem.xp, problem.g
+    z0, vz = problem.r0[2], problem.v0[2]
     w_land = xp.sqrt(vz * vz + 2 * g * z0)  # flat-Earth speed of descent at z = 0
     t_flat = (vz + w_land) / g
 
     def height_and_rate(delta):
         t = t_flat + delta
-        dev_z = problem.deviation(t)[2]
-        f = -w_land * delta - 0.5 * g * delta * delta + dev_z
-        return f, problem.velocity(t)[2]
+        q = problem.angles(t)
+        dev_z = problem.deviation(t, axes=(2,), angles=q)[0]
+        return dev_z - delta * (w_land + 0.5 * g * delta), problem.vertical_velocity(t, q)
 
-    # Bracket: before landing the body is above ground (at t = 0 when z₀ > 0,
-    # else at the flat apex); after it, below (expand until it is).
+    delta, converged = 0.0 * t_flat, False
+    largest_theta = _largest(xp, abs(problem.omega) * 1.5 * t_flat)
+    if largest_theta < 0.1:
+        problem.terms = _terms_needed(largest_theta)
+        # Start from the first-order shift (saves a Newton step): to first order
+        # in ω the deviation is −ω t² (n̂×v₀)_z − (ω t³/3)(n̂×a₀)_z.
+        w, t2 = problem.omega, t_flat * t_flat
+        first_order = -w * t2 * (problem.kv[2] + t_flat * problem.ka[2] / 3) / w_land
+        # |f''| ≤ g (1 + 2θ + θ²) and |f'| ≥ W (1 − 2θ): g/W bounds f''/2f' with room.
+        delta, converged = _newton_small_rotation(xp, height_and_rate, g / w_land, first_order)
+    if not converged:
+        problem.terms = False
+        delta = _bracketed_landing_shift(xp, problem, height_and_rate, t_flat, z0, vz)
+    t = t_flat + delta
+    dev = problem.deviation(t, axes=(0, 1))
+    v0 = problem.v0
+    displacement = (v0[0] * delta + dev[0], v0[1] * delta + dev[1], 0.0 * delta)
+    position = (problem.r0[0] + v0[0] * t + dev[0], problem.r0[1] + v0[1] * t + dev[1], 0.0 * t)
+    return Landing(t, t_flat, delta, position, displacement)
+
+
+def _bracketed_landing_shift(xp, problem, height_and_rate, t_flat, z0, vz):
+    """The landing-time shift for any rotation rate: bracket, then safeguarded Newton.
+
+    Before landing the body is above ground (at t = 0 when z₀ > 0, else at the
+    flat apex); after it, below (the upper end expands until it is). NaN where
+    no landing is bracketed.
+    """
+    g = problem.g
     t_apex_flat = xp.maximum(vz / g, 0.0 * vz)
     lo = xp.where(z0 > 0, -t_flat, t_apex_flat - t_flat)
     hi = 0.5 * t_flat
@@ -262,13 +412,7 @@ def landing(
         hi = xp.where(f_hi < 0, hi, 2.0 * hi)
     bracketed = (height_and_rate(lo)[0] > 0) & (f_hi < 0)
     delta = _safeguarded_newton(xp, height_and_rate, lo, hi, 0.0 * t_flat, t_flat)
-    delta = xp.where(bracketed, delta, xp.nan)
-    t = t_flat + delta
-    dev = problem.deviation(t)
-    v0 = problem.v0
-    displacement = (v0[0] * delta + dev[0], v0[1] * delta + dev[1], 0.0 * delta)
-    position = (problem.r0[0] + v0[0] * t + dev[0], problem.r0[1] + v0[1] * t + dev[1], 0.0 * t)
-    return Landing(t, t_flat, delta, position, displacement, problem.velocity(t))
+    return xp.where(bracketed, delta, xp.nan)
 
 
 @dataclass(frozen=True)
@@ -294,7 +438,7 @@ def apex(
 
     def rate_and_slope(tau):
         t = t_flat + tau
-        return problem.velocity(t)[2], problem.acceleration(t)[2]
+        return problem.vertical_velocity(t), problem.acceleration(t)[2]
 
     # v_z > 0 at the start, < 0 once past the top (expand until it is).
     lo = -t_flat

@@ -1,0 +1,211 @@
+"""rotframe's speed and memory targets, measured as ratios against baselines.
+
+    python benchmarks/run.py            # all targets
+    python benchmarks/run.py startup    # only the ones whose name contains 'startup'
+
+Each target prints its measured ratio, the limit and PASS/FAIL. Start-up times
+are medians of alternating runs (candidate, baseline, candidate, …) of fresh
+processes, so a busy machine slows both alike. Exit status 1 if any target fails.
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PYTHON = sys.executable
+ROTFRAME = [PYTHON, "-c", "from rotframe.cli.app import main; main()"]
+MINIMAL = [PYTHON, os.path.join(HERE, "minimal_app.py")]
+RUNS = int(os.environ.get("BENCH_RUNS", "25"))
+
+results = []
+
+
+def report(name, ratio, limit, better="lower", detail=""):
+    ok = ratio <= limit if better == "lower" else ratio >= limit
+    sign = "≤" if better == "lower" else "≥"
+    results.append(ok)
+    print(f"{'PASS' if ok else 'FAIL'}  {name:<44} ratio {ratio:8.3g}  (target {sign} {limit:g})  {detail}")
+
+
+def wall(cmd, env=None) -> float:
+    start = time.perf_counter()
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env, check=False)
+    return time.perf_counter() - start
+
+
+def alternating(candidate, baseline, env_c=None, env_b=None, runs=RUNS):
+    wall(candidate, env_c), wall(baseline, env_b)  # warm the file cache
+    c_times, b_times = [], []
+    for _ in range(runs):
+        c_times.append(wall(candidate, env_c))
+        b_times.append(wall(baseline, env_b))
+    return statistics.median(c_times), statistics.median(b_times)
+
+
+def bench_startup():
+    env = {**os.environ, "NO_COLOR": "1"}
+    c, b = alternating(ROTFRAME + ["fall", "--height", "100", "--lat", "45"], MINIMAL + ["table"], env, env)
+    report("startup: fall table vs minimal Typer+Rich table", c / b, 1.25, detail=f"{c*1e3:.0f} ms vs {b*1e3:.0f} ms")
+    c, b = alternating(ROTFRAME + ["fall", "--height", "100", "--lat", "45", "--json"], MINIMAL + ["line"], env, env)
+    report("startup: fall --json vs minimal Typer line", c / b, 1.25, detail=f"{c*1e3:.0f} ms vs {b*1e3:.0f} ms")
+
+
+def bench_completion():
+    env_c = {**os.environ, "_ROTFRAME_COMPLETE": "complete_bash", "COMP_WORDS": "rotframe f", "COMP_CWORD": "1"}
+    env_b = {**os.environ, "_MINIMAL_APP.PY_COMPLETE": "complete_bash", "COMP_WORDS": "minimal_app.py t",
+             "COMP_CWORD": "1"}
+    # Typer names the variable after the program: _MINIMAL_APPPY_COMPLETE for minimal_app.py.
+    env_b["_MINIMAL_APPPY_COMPLETE"] = "complete_bash"
+    c, b = alternating(ROTFRAME, MINIMAL, env_c, env_b)
+    report("completion: TAB vs minimal app's TAB", c / b, 1.25, detail=f"{c*1e3:.0f} ms vs {b*1e3:.0f} ms")
+
+
+def _launch_batch(n, seed=1):
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    speed = rng.uniform(1, 2000, n)
+    elev, az, lat = np.radians(rng.uniform(1, 90, n)), np.radians(rng.uniform(0, 360, n)), rng.uniform(-90, 90, n)
+    v0 = (-speed * np.cos(elev) * np.cos(az), speed * np.cos(elev) * np.sin(az), speed * np.sin(elev))
+    return v0, lat
+
+
+def _first_order_numpy(v0, lat, g=9.80665, w=7.292115e-5):
+    """The first-order landing displacement, as one would write it in NumPy."""
+    import numpy as np
+
+    s, c = np.sin(np.radians(lat)), np.cos(np.radians(lat))
+    vs, ve, vu = v0
+    t0 = 2 * vu / g
+    wt2 = w * t0 * t0
+    return wt2 * (s * ve + c * vs * ve / vu), wt2 * (c * (ve * ve / vu - vu / 3) - s * vs)
+
+
+def best_of(fn, repeat=5):
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def bench_solver():
+    import numpy as np
+    from scipy.integrate import solve_ivp
+
+    from rotframe.core import uniform
+
+    n = 1_000_000
+    v0, lat = _launch_batch(n)
+    zeros = (0.0, 0.0, 0.0)
+    t_exact = best_of(lambda: uniform.landing(zeros, v0, lat))
+    t_first = best_of(lambda: _first_order_numpy(v0, lat))
+    report("solver: exact on 1e6 cases vs NumPy first order", t_exact / t_first, 5.0,
+           detail=f"{t_exact*1e3:.0f} ms vs {t_first*1e3:.0f} ms")
+
+    # What a user would otherwise write: solve_ivp per case with a landing event.
+    count = 20
+    w, g = 7.292115e-5, 9.80665
+
+    def one(i):
+        la = np.radians(lat[i])
+        om = np.array([-w * np.cos(la), 0, w * np.sin(la)])
+
+        def rhs(t, y):
+            r, v = y[:3], y[3:]
+            return np.concatenate([v, -g * np.array([0, 0, 1.0]) - 2 * np.cross(om, v) - np.cross(om, np.cross(om, r))])
+
+        def ground(t, y):
+            return y[2] if t > 0 else 1.0
+
+        ground.terminal, ground.direction = True, -1
+        t_end = 3 * v0[2][i] / g
+        solve_ivp(rhs, (0, t_end), [0, 0, 0, v0[0][i], v0[1][i], v0[2][i]], method="DOP853", rtol=1e-10,
+                  events=ground)
+
+    start = time.perf_counter()
+    for i in range(count):
+        one(i)
+    per_case_ivp = (time.perf_counter() - start) / count
+    per_case_exact = t_exact / n
+    report("solver: per case vs solve_ivp one by one", per_case_ivp / per_case_exact, 1000, better="higher",
+           detail=f"{per_case_exact*1e9:.0f} ns vs {per_case_ivp*1e6:.0f} µs")
+
+
+def _peak_rss_mb(cmd) -> tuple[float, float]:
+    """Wall time and peak resident memory (MiB) of a child process."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    start = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    elapsed = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return elapsed, max(after, before) / 1024
+
+
+def bench_csv():
+    import numpy as np
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "sweep.csv")
+        # 1000 heights × 1000 latitudes = 10⁶ cases.
+        cmd = ROTFRAME + ["fall", "--height", "1:1000:1", "--lat", "-89.91:89.91:0.18", "--csv"]
+        start = time.perf_counter()
+        with open(out, "w") as fh:
+            subprocess.run(cmd, check=True, stdout=fh)
+        t_cli = time.perf_counter() - start
+        with open(out) as fh:
+            header = fh.readline().strip().split(",")
+            rows = sum(1 for _ in fh)
+        numeric = [k for k in header if k != "warnings"]
+        data = np.random.default_rng(0).uniform(size=(rows, len(numeric)))
+        target = os.path.join(tmp, "savetxt.csv")
+        start = time.perf_counter()
+        np.savetxt(target, data, delimiter=",", header=",".join(numeric), comments="")
+        t_savetxt = time.perf_counter() - start
+        report(f"csv: {rows} cases to a file vs numpy.savetxt", t_cli / t_savetxt, 3.0,
+               detail=f"{t_cli:.2f} s vs {t_savetxt:.2f} s")
+        # Memory: peak RSS of a process for 2.5e5 and 1e6 cases; linear means ~4× the
+        # growth over the interpreter's own footprint.
+        base_cmd = ROTFRAME + ["fall", "--height", "1", "--lat", "45", "--csv"]
+        small_cmd = ROTFRAME + ["fall", "--height", "1:500:1", "--lat", "-89.64:89.64:0.36", "--csv"]
+        _t, base = _run_rss(base_cmd)
+        _t, small = _run_rss(small_cmd)
+        _t, large = _run_rss(cmd)
+        growth = (large - base) / max(small - base, 1e-9)
+        report("csv memory: 1e6 cases, peak MiB (target ≤ 1024)", large, 1024, detail=f"{large:.0f} MiB")
+        report("csv memory: growth 2.5e5 → 1e6 cases (linear ≈ 4)", growth, 5.0,
+               detail=f"{base:.0f} / {small:.0f} / {large:.0f} MiB")
+
+
+def _run_rss(cmd):
+    """Peak RSS of one child, measured with /usr/bin/time-like wait4."""
+    start = time.perf_counter()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL)
+    _pid, _status, usage = os.wait4(proc.pid, 0)
+    return time.perf_counter() - start, usage.ru_maxrss / 1024
+
+
+BENCHES = {"startup": bench_startup, "completion": bench_completion, "solver": bench_solver, "csv": bench_csv}
+
+if __name__ == "__main__":
+    if os.path.isfile(os.path.join(os.path.dirname(HERE), "core", "__init__.py")):
+        import importlib.util
+
+        origin = importlib.util.find_spec("rotframe").origin or ""
+        if "site-packages" not in origin or os.path.exists(os.path.join(os.path.dirname(origin), "__editable__")):
+            pass
+    wanted = sys.argv[1:] or list(BENCHES)
+    for name, bench in BENCHES.items():
+        if any(w in name for w in wanted):
+            bench()
+    print(f"{sum(results)} passed, {len(results) - sum(results)} failed")
+    sys.exit(0 if all(results) else 1)
