@@ -169,23 +169,42 @@ def _lat(text: str, option: str = "--lat"):
     return parse_sweep(text, option, parse_latitude)
 
 
-def _quantity(text: str, option: str, kind):
-    return parse_sweep(text, option, quantity_parser(kind))
+# What each numeric option accepts: its kind and the range rotframe computes
+# reliably (far beyond the physical cases; outside it floats overflow or
+# underflow, so the answer would be noise).
+OPTION_RANGES = {
+    "--height": (LENGTH, 1e-9, 1e8, "a height from 1e-9 m to 1e8 m"),
+    "--speed": (SPEED, 1e-9, 1e8, "a speed from 1e-9 to 1e8 m/s"),
+    "--angle": (ANGLE, 1e-9, 90.0, "an elevation in (0°, 90°], at least 1e-9°"),
+    "--g": (ACCELERATION, 1e-6, 1e6, "an acceleration from 1e-6 to 1e6 m/s²"),
+    "--omega": (ANGULAR_VELOCITY, -100.0, 100.0, "an angular velocity from -100 to 100 rad/s"),
+    "--length": (LENGTH, 1e-6, 1e8, "a length from 1e-6 m to 1e8 m"),
+    "--amplitude": (LENGTH, 1e-9, 1e8, "a displacement from 1e-9 m to 1e8 m"),
+    "--duration": (TIME, 0.0, 1e10, "a time from 0 to 1e10 s"),
+    "--radius": (LENGTH, 1.0, 1e12, "a radius from 1 m to 1e12 m"),
+    "--mass": (MASS, 1e-30, 1e30, "a mass from 1e-30 to 1e30 kg"),
+}
+
+
+def _read(text: str, option: str, sweep: bool = True):
+    """An option's value (or list, for a sweep) in SI, checked against its range."""
+    kind, low, high, accepted = OPTION_RANGES[option]
+    value = parse_sweep(text, option, quantity_parser(kind)) if sweep else parsing.parse_quantity(text, option, kind)
+    for v in value if isinstance(value, list) else [value]:
+        if not low <= v <= high:
+            raise InputError(option, f"{v:g} is out of range; expected {accepted}")
+    return value
 
 
 def _constants(g: str, omega: str):
-    return _quantity(g, "--g", ACCELERATION), _quantity(omega, "--omega", ANGULAR_VELOCITY)
+    return _read(g, "--g"), _read(omega, "--omega")
 
 
-def _require(value, option: str, ok, accepted: str):
-    """Range checks with the option's name, on one value or each of a sweep."""
-    for v in value if isinstance(value, list) else [value]:
-        if not ok(v):
-            raise InputError(option, f"{v:g} is out of range; expected {accepted}")
-
-
-def _positive(value, option: str, what: str):
-    _require(value, option, lambda v: v > 0, f"{what} > 0")
+def _vector(text: str, option: str, kind, limit: float):
+    vector = parse_vector(text, option, kind)
+    if any(abs(v) > limit for v in vector):
+        raise InputError(option, f"{text!r}: each component must be at most {limit:g} in size ({kind.examples})")
+    return vector
 
 
 # ── commands ────────────────────────────────────────────────────────────────
@@ -200,11 +219,8 @@ def fall_command(
 ):
     from .commands import fall_report
 
-    h = _quantity(height, "--height", LENGTH)
-    _positive(h, "--height", "a height")
     g_value, omega_value = _constants(g, omega)
-    _positive(g_value, "--g", "an acceleration")
-    return fall_report(h, _lat(lat), g_value, omega_value)
+    return fall_report(_read(height, "--height"), _lat(lat), g_value, omega_value)
 
 
 @command("launch", "Projectile fired at --speed and --angle toward --azimuth (mex65, mex66), or thrown "
@@ -225,22 +241,17 @@ def launch_command(
     from .commands import launch_report, vertical_report
 
     g_value, omega_value = _constants(g, omega)
-    _positive(g_value, "--g", "an acceleration")
     latitude = _lat(lat)
     if height is not None:
         if speed is not None or angle is not None:
             raise InputError("--height", "give either --height (vertical throw) or --speed with --angle, not both")
-        h = _quantity(height, "--height", LENGTH)
-        _positive(h, "--height", "a height")
-        return vertical_report(latitude, g_value, omega_value, height=h)
+        return vertical_report(latitude, g_value, omega_value, height=_read(height, "--height"))
     if speed is None:
         raise InputError("--speed", "missing: give --speed V with --angle A, or --height H for a vertical throw")
-    v = _quantity(speed, "--speed", SPEED)
-    _positive(v, "--speed", "a speed")
+    v = _read(speed, "--speed")
     if angle is None:
         raise InputError("--angle", "missing: give the elevation in degrees, 0 < A ≤ 90")
-    elevation = _quantity(angle, "--angle", ANGLE)
-    _require(elevation, "--angle", lambda a: 0 < a <= 90, "an elevation in (0°, 90°]")
+    elevation = _read(angle, "--angle")
     if elevation == 90.0:
         return vertical_report(latitude, g_value, omega_value, speed=v)
     return launch_report(v, elevation, parse_sweep(azimuth, "--azimuth", parse_azimuth), latitude, g_value,
@@ -259,12 +270,8 @@ def range_command(
 ):
     from .commands import launch_report
 
-    v = _quantity(speed, "--speed", SPEED)
-    _positive(v, "--speed", "a speed")
-    elevation = _quantity(angle, "--angle", ANGLE)
-    _require(elevation, "--angle", lambda a: 0 < a <= 90, "an elevation in (0°, 90°]")
+    v, elevation = _read(speed, "--speed"), _read(angle, "--angle")
     g_value, omega_value = _constants(g, omega)
-    _positive(g_value, "--g", "an acceleration")
     return launch_report(v, elevation, parse_sweep(azimuth, "--azimuth", parse_azimuth), _lat(lat), g_value,
                          omega_value, command="range")
 
@@ -283,16 +290,10 @@ def foucault_command(
 ):
     from .commands import foucault_report
 
-    length_value = _quantity(length, "--length", LENGTH)
-    _positive(length_value, "--length", "a length")
-    amplitude_value = None if amplitude is None else _quantity(amplitude, "--amplitude", LENGTH)
-    if amplitude_value is not None:
-        _positive(amplitude_value, "--amplitude", "a displacement")
-    duration_value = None if duration is None else _quantity(duration, "--duration", TIME)
-    if duration_value is not None:
-        _require(duration_value, "--duration", lambda t: t >= 0, "a time ≥ 0")
+    length_value = _read(length, "--length")
+    amplitude_value = None if amplitude is None else _read(amplitude, "--amplitude")
+    duration_value = None if duration is None else _read(duration, "--duration")
     g_value, omega_value = _constants(g, omega)
-    _positive(g_value, "--g", "an acceleration")
     return foucault_report(length_value, _lat(lat), amplitude_value, duration_value, g_value, omega_value)
 
 
@@ -307,9 +308,7 @@ def plumb_command(
     from .commands import plumb_report
 
     g_value, omega_value = _constants(g, omega)
-    _positive(g_value, "--g", "an acceleration")
-    radius_value = _quantity(radius, "--radius", LENGTH)
-    _positive(radius_value, "--radius", "a radius")
+    radius_value = _read(radius, "--radius")
     return plumb_report(_lat(lat), g_value, omega_value, radius_value)
 
 
@@ -326,13 +325,9 @@ def forces_command(
 ):
     from .commands import forces_report
 
-    mass_value = None
-    if mass is not None:
-        mass_value = parsing.parse_quantity(mass, "--mass", MASS)
-        _positive(mass_value, "--mass", "a mass")
-    return forces_report(_lat(lat), parse_vector(velocity, "--velocity", SPEED),
-                         parse_vector(position, "--position", LENGTH), mass_value,
-                         _quantity(omega, "--omega", ANGULAR_VELOCITY))
+    mass_value = None if mass is None else _read(mass, "--mass", sweep=False)  # one body: no sweep
+    return forces_report(_lat(lat), _vector(velocity, "--velocity", SPEED, 1e8),
+                         _vector(position, "--position", LENGTH, 1e12), mass_value, _read(omega, "--omega"))
 
 
 @command("demo", "Every seed problem with the seed's own numbers, in tables (mex61 … mex170, mln22).")

@@ -24,10 +24,12 @@ MODEL_UNIFORM = "exact: uniform model r̈ = −g ẑ − 2ω⃗×ṙ − ω⃗×
 
 @contextlib.contextmanager
 def core_errors(options: dict[str, str]):
-    """Turn the core's ValueError (naming e.g. ``height_m``) into an InputError naming ``--height``."""
+    """Turn the core's InvalidInput (naming e.g. ``height_m``) into an InputError naming ``--height``."""
+    from rotframe.core._backend import InvalidInput
+
     try:
         yield
-    except ValueError as error:
+    except InvalidInput as error:
         text = str(error)
         name = text.split(" ", 1)[0]
         raise InputError(options.get(name, name), text) from None

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
 
 from .errors import InputError
 
@@ -28,12 +27,13 @@ _UNIT_EXPR = rf"{_UNIT_NAME}(?:\^?-?\d)?(?:\s*[*/·]\s*{_UNIT_NAME}(?:\^?-?\d)?)
 _WITH_UNIT = re.compile(rf"^\s*(?P<number>{_NUMBER})\s*(?P<unit>{_UNIT_EXPR})\s*$")
 
 
-@dataclass(frozen=True)
 class Kind:
     """A physical quantity an option takes: the unit a bare number is in, and examples."""
 
-    unit: str
-    examples: str
+    __slots__ = ("unit", "examples")
+
+    def __init__(self, unit: str, examples: str):
+        self.unit, self.examples = unit, examples
 
 
 LENGTH = Kind("meter", "a length in m or with a unit, e.g. 100, 100ft, 0.3 km")

@@ -7,7 +7,6 @@ precision (``repr``), SI keys, and map non-finite numbers to null/empty.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import sys
@@ -111,6 +110,8 @@ def _json_value(value):
 
 
 def write_json(report: Report, out) -> None:
+    import json
+
     for i in range(report.count):
         record = {"command": report.command}
         record.update((k, _json_value(v)) for k, v in report.record(i).items())

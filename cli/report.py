@@ -8,7 +8,6 @@ here prints.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Any, Callable
 
 from .errors import InputError
@@ -42,42 +41,40 @@ def expand(named_values: dict[str, Any]) -> tuple[dict[str, Any], int, list[str]
     return out, count, swept
 
 
-@dataclass(frozen=True)
 class Check:
     """A validity warning: ``when`` (bool or bool array) and a message template
     that may use ``{value}`` (the column ``key`` of that case)."""
 
-    when: Any
-    template: str
-    key: str | None = None
+    __slots__ = ("when", "template", "key")
+
+    def __init__(self, when, template: str, key: str | None = None):
+        self.when, self.template, self.key = when, template, key
 
 
-@dataclass(frozen=True)
 class Row:
     """One line of the people's table: a quantity in up to three models."""
 
-    label: str
-    fmt: Callable
-    first: str | None = None
-    second: str | None = None
-    exact: str | None = None
+    __slots__ = ("label", "fmt", "first", "second", "exact")
+
+    def __init__(self, label: str, fmt: Callable, first=None, second=None, exact=None):
+        self.label, self.fmt, self.first, self.second, self.exact = label, fmt, first, second, exact
 
 
-@dataclass
 class Report:
-    command: str
-    title: str
-    model: str
-    columns: dict[str, Any]  # JSON key → float/str, or a sequence with one value per case
-    count: int
-    swept: list[str] = field(default_factory=list)
-    checks: list[Check] = field(default_factory=list)
-    inputs: list[tuple[str, str, Callable]] = field(default_factory=list)  # (label, key, format)
-    rows: list[Row] = field(default_factory=list)
-    sweep_columns: list[tuple[str, str, Callable]] = field(default_factory=list)
-    extra_tables: list[Any] = field(default_factory=list)  # (header, rows) for views of their own
-    first_label: str = "1st order in ω"
-    second_label: str = "2nd order"
+    """One command's result: ``columns`` maps each JSON key to a value or to a
+    sequence with one value per case; the rest tells the table how to look."""
+
+    def __init__(self, command: str, title: str, model: str, columns: dict[str, Any], count: int,
+                 swept: list[str] = (), checks: list[Check] = (), inputs=(), rows=(), sweep_columns=(),
+                 extra_tables=(), first_label: str = "1st order in ω", second_label: str = "2nd order"):
+        self.command, self.title, self.model, self.columns, self.count = command, title, model, columns, count
+        self.swept = list(swept)
+        self.checks = list(checks)
+        self.inputs = list(inputs)  # (label, key, format)
+        self.rows = list(rows)
+        self.sweep_columns = list(sweep_columns)  # (header, key, format)
+        self.extra_tables = list(extra_tables)  # (header, rows) for views of their own
+        self.first_label, self.second_label = first_label, second_label
 
     def value(self, key: str, i: int):
         column = self.columns[key]

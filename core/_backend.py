@@ -58,6 +58,33 @@ class ScalarMath:
         return float(value)
 
 
+class InvalidInput(ValueError):
+    """An argument outside what a core function accepts; the message names it."""
+
+
+class Result:
+    """Named results, lighter to define than dataclasses (start-up counts).
+
+    Subclasses list their fields in ``__slots__``; instances take them as
+    keywords and are not meant to be changed.
+    """
+
+    __slots__ = ()
+
+    def __init__(self, **values):
+        for name in self.__slots__:
+            object.__setattr__(self, name, values.pop(name))
+        if values:
+            raise TypeError(f"{type(self).__name__} has no field(s) {', '.join(values)}")
+
+    def as_dict(self) -> dict:
+        return {name: getattr(self, name) for name in self.__slots__}
+
+    def __repr__(self):
+        inner = ", ".join(f"{name}={getattr(self, name)!r}" for name in self.__slots__)
+        return f"{type(self).__name__}({inner})"
+
+
 def is_scalar(value) -> bool:
     return type(value) in _SCALAR_TYPES
 
@@ -92,7 +119,7 @@ def _first_bad_index(xp, ok):
 
 
 def require(xp, name: str, value, ok, accepted: str) -> None:
-    """Raise ``ValueError`` naming ``name`` unless ``ok`` holds everywhere.
+    """Raise :class:`InvalidInput` (a ValueError) naming ``name`` unless ``ok`` holds everywhere.
 
     ``ok`` is a boolean (or boolean array) computed by the caller; NaN compares
     false, so "value > 0" already refuses NaN. For arrays the message names the
@@ -101,14 +128,14 @@ def require(xp, name: str, value, ok, accepted: str) -> None:
     if xp is ScalarMath:
         if ok:
             return
-        raise ValueError(f"{name} must be {accepted}, got {value!r}")
+        raise InvalidInput(f"{name} must be {accepted}, got {value!r}")
     ok = xp.asarray(ok)
     if bool(ok.all()):
         return
     index = _first_bad_index(xp, ok)
     shown = xp.broadcast_to(value, ok.shape)[index] if index is not None else value
     where = f" at index {index[0] if len(index) == 1 else index}" if index is not None else ""
-    raise ValueError(f"{name} must be {accepted}, got {float(shown)!r}{where}")
+    raise InvalidInput(f"{name} must be {accepted}, got {float(shown)!r}{where}")
 
 
 def require_finite(xp, name: str, value) -> None:

@@ -11,27 +11,23 @@ deflection has no ω² term. The exact uniform-model values come from
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 from . import uniform
-from ._backend import inputs, require_finite, require_latitude, require_positive
+from ._backend import Result, inputs, require_finite, require_latitude, require_positive
 from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
 from .frame import latitude_sincos
 
 
-@dataclass(frozen=True)
-class FallResult:
-    """Deflections in m (south, east positive), times in s."""
+class FallResult(Result):
+    """Deflections in m (south, east positive), times in s.
 
-    fall_time_s: object
-    east_first_m: object
-    south_second_m: object
-    south_second_coriolis_m: object
-    south_second_centrifugal_m: object
-    east_exact_m: object
-    south_exact_m: object
-    fall_time_exact_s: object
-    perturbation: object  # ωT, the expansion parameter
+    perturbation: ωT, the expansion parameter
+    """
+
+    __slots__ = (
+        "fall_time_s", "east_first_m", "south_second_m", "south_second_coriolis_m",
+        "south_second_centrifugal_m", "east_exact_m", "south_exact_m", "fall_time_exact_s", "perturbation",
+    )
 
 
 def fall_from_rest(

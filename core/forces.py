@@ -9,23 +9,18 @@ result is per unit mass (m/s²) and, given a mass, in newtons.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
-from ._backend import inputs, require_finite, require_positive
+from ._backend import Result, inputs, require_finite, require_positive
 from .constants import EARTH_ROTATION_RATE_RAD_S
 from .frame import cross, earth_rotation_vector, scale
 
 _ZERO = (0.0, 0.0, 0.0)
 
 
-@dataclass(frozen=True)
-class FictitiousAccelerations:
+class FictitiousAccelerations(Result):
     """Each a vector in m/s² in the frame's axes."""
 
-    euler: tuple
-    coriolis: tuple
-    centrifugal: tuple
-    translational: tuple
+    __slots__ = ("euler", "coriolis", "centrifugal", "translational")
 
     @property
     def total(self):
@@ -35,8 +30,7 @@ class FictitiousAccelerations:
         """The same terms as forces in N for a body of ``mass_kg``."""
         xp, m = inputs(mass_kg)
         require_positive(xp, "mass_kg", m)
-        return FictitiousAccelerations(*(scale(m, v) for v in (self.euler, self.coriolis, self.centrifugal,
-                                                                 self.translational)))
+        return FictitiousAccelerations(**{name: scale(m, vector) for name, vector in self.as_dict().items()})
 
 
 def fictitious_accelerations(

@@ -16,9 +16,8 @@ not at all on the equator. Angles of the plane here are positive clockwise.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
-from ._backend import inputs, require, require_finite, require_latitude, require_positive
+from ._backend import Result, inputs, require, require_finite, require_latitude, require_positive
 from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
 from .frame import latitude_sincos
 
@@ -26,19 +25,20 @@ _DEG_PER_RAD = 57.29577951308232
 _SECONDS_PER_HOUR = 3600.0
 
 
-@dataclass(frozen=True)
-class FoucaultResult:
-    swing_frequency_rad_s: object  # Ω
-    swing_period_s: object  # 2π/Ω
-    shifted_frequency_rad_s: object  # Ω′ = √(Ω² + ω_z²)
-    precession_rate_rad_s: object  # ω_z, positive = clockwise seen from above
-    precession_rate_deg_h: object
-    precession_period_h: object  # 2π/|ω_z| in hours; inf on the equator
-    sense: object  # +1 clockwise, −1 counter-clockwise, 0 none
-    plane_rotation_deg: object  # turn of the swing plane after duration_s, clockwise +
-    minor_axis_m: object  # half-width of the exact ellipse, |ω_z| x₀/Ω′
-    duration_s: object
-    perturbation: object  # |ω_z|/Ω
+class FoucaultResult(Result):
+    """Ω = swing_frequency_rad_s, Ω′ = shifted_frequency_rad_s = √(Ω² + ω_z²);
+    precession_rate_rad_s is ω_z, positive = clockwise seen from above;
+    precession_period_h is 2π/|ω_z| (inf on the equator); sense is +1
+    clockwise, −1 counter-clockwise, 0 none; plane_rotation_deg is the turn
+    after duration_s (clockwise +); minor_axis_m the half-width |ω_z| x₀/Ω′ of
+    the exact ellipse; perturbation is |ω_z|/Ω.
+    """
+
+    __slots__ = (
+        "swing_frequency_rad_s", "swing_period_s", "shifted_frequency_rad_s", "precession_rate_rad_s",
+        "precession_rate_deg_h", "precession_period_h", "sense", "plane_rotation_deg", "minor_axis_m",
+        "duration_s", "perturbation",
+    )
 
 
 def foucault(

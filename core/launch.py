@@ -17,31 +17,26 @@ launch point and passes (2/3) of that at the top.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 from . import uniform
-from ._backend import inputs, require, require_finite, require_latitude, require_positive, sincos_deg
+from ._backend import Result, inputs, require, require_finite, require_latitude, require_positive, sincos_deg
 from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
 from .frame import azimuth_unit, dot, latitude_sincos, right_unit
 
 
-@dataclass(frozen=True)
-class LaunchResult:
+class LaunchResult(Result):
     """Lengths in m, times in s; ``right_*`` positive to the right of the track,
     ``downrange_*`` the change of range along the azimuth, ``south/east_exact_m``
-    the exact landing point."""
+    the exact landing point.
 
-    range_m: object
-    flight_time_s: object
-    right_first_m: object
-    downrange_first_m: object
-    flight_time_first_s: object
-    right_exact_m: object
-    downrange_exact_m: object
-    south_exact_m: object
-    east_exact_m: object
-    flight_time_exact_s: object
-    perturbation: object  # ωT₀
+    perturbation: ωT₀
+    """
+
+    __slots__ = (
+        "range_m", "flight_time_s", "right_first_m", "downrange_first_m", "flight_time_first_s",
+        "right_exact_m", "downrange_exact_m", "south_exact_m", "east_exact_m", "flight_time_exact_s",
+        "perturbation",
+    )
 
 
 def _sum_or_zero(xp, *terms):
@@ -102,23 +97,17 @@ def launch(
     )
 
 
-@dataclass(frozen=True)
-class VerticalThrowResult:
-    """Deflections in m (east positive, so negative = west), times in s."""
+class VerticalThrowResult(Result):
+    """Deflections in m (east positive, so negative = west), times in s.
 
-    apex_height_m: object
-    speed_m_s: object
-    apex_east_first_m: object
-    land_east_first_m: object
-    apex_east_exact_m: object
-    apex_south_exact_m: object
-    apex_height_exact_m: object
-    apex_time_exact_s: object
-    land_east_exact_m: object
-    land_south_exact_m: object
-    flight_time_s: object
-    flight_time_exact_s: object
-    perturbation: object  # ωT₀
+    perturbation: ωT₀
+    """
+
+    __slots__ = (
+        "apex_height_m", "speed_m_s", "apex_east_first_m", "land_east_first_m", "apex_east_exact_m",
+        "apex_south_exact_m", "apex_height_exact_m", "apex_time_exact_s", "land_east_exact_m",
+        "land_south_exact_m", "flight_time_s", "flight_time_exact_s", "perturbation",
+    )
 
 
 def vertical_throw(

@@ -13,24 +13,20 @@ line to the centre (toward the equator in the north; ε < 0 in the south).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
-from ._backend import inputs, require, require_finite, require_latitude, require_positive
+from ._backend import Result, inputs, require, require_finite, require_latitude, require_positive
 from .constants import ARCSEC_PER_RAD, EARTH_MEAN_RADIUS_M, EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
 from .frame import latitude_sincos
 
 
-@dataclass(frozen=True)
-class PlumbResult:
-    deviation_first_rad: object
-    deviation_exact_rad: object
-    deviation_first_arcsec: object
-    deviation_exact_arcsec: object
-    g_effective_m_s2: object
-    max_latitude_deg: object
-    max_deviation_rad: object
-    max_deviation_arcsec: object
-    perturbation: object  # k = ω²R/g₀
+class PlumbResult(Result):
+    """Deviations signed (+ = bob south of the centre line); the max_* pair is
+    the exact maximum over latitude; perturbation is k = ω²R/g₀."""
+
+    __slots__ = (
+        "deviation_first_rad", "deviation_exact_rad", "deviation_first_arcsec", "deviation_exact_arcsec",
+        "g_effective_m_s2", "max_latitude_deg", "max_deviation_rad", "max_deviation_arcsec", "perturbation",
+    )
 
 
 def plumb(

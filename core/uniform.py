@@ -26,10 +26,9 @@ from the flat-Earth time, to machine precision.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import cached_property
 
-from ._backend import ScalarMath, inputs, require, require_finite, require_latitude
+from ._backend import Result, ScalarMath, inputs, require, require_finite, require_latitude
 from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
 from .frame import axis_cross, axis_cross2, latitude_sincos
 
@@ -249,8 +248,7 @@ def state_at(
     return problem.position(t), problem.velocity(t)
 
 
-@dataclass(frozen=True)
-class Landing:
+class Landing(Result):
     """Where and when a body returns to z = 0 in the uniform model.
 
     ``flat_time_s`` is the flat-Earth (ω = 0) time; ``time_shift_s`` the exact
@@ -258,11 +256,7 @@ class Landing:
     landing point, each component to full relative precision.
     """
 
-    time_s: object
-    flat_time_s: object
-    time_shift_s: object
-    position_m: tuple
-    displacement_m: tuple
+    __slots__ = ("time_s", "flat_time_s", "time_shift_s", "position_m", "displacement_m")
 
 
 def _newton_small_rotation(xp, f_and_slope, curvature, start, max_iter=8):
@@ -357,8 +351,7 @@ def _in_chunks(problem, solve, result_type):
             out[k * _CHUNK:(k + 1) * _CHUNK] = value
         return out.reshape(shape)
 
-    names = [f for f in result_type.__dataclass_fields__]
-    return result_type(**{name: joined([getattr(part, name) for part in parts]) for name in names})
+    return result_type(**{name: joined([getattr(part, name) for part in parts]) for name in result_type.__slots__})
 
 
 def _solve_landing(problem) -> Landing:
@@ -391,7 +384,7 @@ def _solve_landing(problem) -> Landing:
     v0 = problem.v0
     displacement = (v0[0] * delta + dev[0], v0[1] * delta + dev[1], 0.0 * delta)
     position = (problem.r0[0] + v0[0] * t + dev[0], problem.r0[1] + v0[1] * t + dev[1], 0.0 * t)
-    return Landing(t, t_flat, delta, position, displacement)
+    return Landing(time_s=t, flat_time_s=t_flat, time_shift_s=delta, position_m=position, displacement_m=displacement)
 
 
 def _bracketed_landing_shift(xp, problem, height_and_rate, t_flat, z0, vz):
@@ -415,12 +408,10 @@ def _bracketed_landing_shift(xp, problem, height_and_rate, t_flat, z0, vz):
     return xp.where(bracketed, delta, xp.nan)
 
 
-@dataclass(frozen=True)
-class Apex:
+class Apex(Result):
     """Highest point (v_z = 0) of the exact path."""
 
-    time_s: object
-    position_m: tuple
+    __slots__ = ("time_s", "position_m")
 
 
 def apex(
@@ -450,4 +441,4 @@ def apex(
         hi = xp.where(v_hi < 0, hi, 2.0 * hi)
     tau = _safeguarded_newton(xp, rate_and_slope, lo, hi, 0.0 * t_flat, t_flat)
     t = t_flat + tau
-    return Apex(t, problem.position(t))
+    return Apex(time_s=t, position_m=problem.position(t))

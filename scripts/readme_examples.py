@@ -39,6 +39,25 @@ def run(command: str) -> str:
     return normalize(done.stdout)
 
 
+_NUMBER = re.compile(r"-?\d+\.\d+(?:e[+-]?\d+)?|-?\d+e[+-]?\d+")
+
+
+def same(actual: str, shown: str, rel: float = 1e-12) -> bool:
+    """Equal text, except that full-precision numbers may differ in their last
+    bits (another CPU's libm rounds sin and cos differently)."""
+    if actual == shown:
+        return True
+    split_a, split_s = _NUMBER.split(actual), _NUMBER.split(shown)
+    numbers_a, numbers_s = _NUMBER.findall(actual), _NUMBER.findall(shown)
+    if split_a != split_s or len(numbers_a) != len(numbers_s):
+        return False
+    for a, b in zip(numbers_a, numbers_s):
+        x, y = float(a), float(b)
+        if a != b and (len(b.replace("-", "").replace(".", "")) < 15 or abs(x - y) > rel * abs(y)):
+            return False  # only numbers printed to full precision may differ
+    return True
+
+
 def examples(text: str):
     """(command, shown output) for every console block."""
     for match in BLOCK.finditer(text):
@@ -58,7 +77,7 @@ def rewritten(text: str) -> str:
 if __name__ == "__main__":
     original = README.read_text(encoding="utf-8")
     if "--check" in sys.argv:
-        bad = [cmd for cmd, shown in examples(original) if run(cmd) != shown]
+        bad = [cmd for cmd, shown in examples(original) if not same(run(cmd), shown)]
         print("\n".join(f"differs: {cmd}" for cmd in bad) or "all README examples match")
         sys.exit(1 if bad else 0)
     README.write_text(rewritten(original), encoding="utf-8")

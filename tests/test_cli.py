@@ -348,6 +348,31 @@ def test_bad_invocation(args, option):
     assert result.stderr.startswith("rotframe")
 
 
+LIMIT_CASES = {
+    "--height": (["fall", "--lat", "45"], "1e-9", "1e8", "1e-10", "1.1e8"),
+    "--speed": (["range", "--lat", "45"], "1e-9", "1e8", "1e-10", "1.1e8"),
+    "--angle": (["range", "--speed", "100", "--lat", "45"], "1e-9", "90", "1e-10", "90.000001"),
+    "--g": (["fall", "--height", "100", "--lat", "45"], "1e-6", "1e6", "1e-7", "1.1e6"),
+    "--omega": (["fall", "--height", "100", "--lat", "45"], "-100", "100", "-101", "101"),
+    "--length": (["foucault", "--lat", "45"], "1e-6", "1e8", "1e-7", "1.1e8"),
+    "--duration": (["foucault", "--length", "67", "--lat", "45"], "0", "1e10", "-1e-9", "1.1e10"),
+    "--radius": (["plumb", "--omega", "1e-9"], "1", "1e12", "0.9", "1.1e12"),
+    "--mass": (["forces", "--lat", "45", "--velocity", "0,1,0"], "1e-30", "1e30", "1e-31", "1.1e30"),
+}
+
+
+@pytest.mark.parametrize("option", sorted(LIMIT_CASES))
+def test_range_limits_computed_inside_refused_outside(option):
+    base, low, high, below, above = LIMIT_CASES[option]
+    for value in (low, high):
+        result = run(*base, f"{option}={value}", "--json")
+        assert result.exit_code == 0, (option, value, result.stderr)
+        assert "Traceback" not in result.stderr
+    for value in (below, above):
+        result = run(*base, f"{option}={value}")
+        assert result.exit_code == 2 and option in result.stderr and "out of range" in result.stderr
+
+
 def test_there_are_at_least_forty_bad_invocations():
     assert len(BAD_INVOCATIONS) >= 40
 

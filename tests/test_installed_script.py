@@ -38,7 +38,7 @@ def test_each_command_runs_as_a_subprocess(args):
 def test_exit_status_and_streams_of_a_bad_call():
     done = rotframe("fall", "--height", "-1", "--lat", "45")
     assert done.returncode == 2 and done.stdout == ""
-    assert done.stderr == "rotframe fall: error: --height: -1 is out of range; expected a height > 0\n"
+    assert done.stderr == "rotframe fall: error: --height: -1 is out of range; expected a height from 1e-9 m to 1e8 m\n"
 
 
 def test_json_from_the_script_matches_the_core():

@@ -22,7 +22,14 @@ def test_every_command_has_an_example():
 
 @pytest.mark.parametrize("command, shown", EXAMPLES, ids=[cmd for cmd, _ in EXAMPLES])
 def test_example_output_matches(command, shown):
-    assert readme_examples.run(command) == shown, "run `python scripts/readme_examples.py` to update"
+    actual = readme_examples.run(command)
+    assert readme_examples.same(actual, shown), f"run `python scripts/readme_examples.py` to update:\n{actual}"
+
+
+def test_number_tolerance_is_only_for_full_precision():
+    assert readme_examples.same("0.015523938388818053", "0.01552393838881805")
+    assert not readme_examples.same("1.55 cm", "1.56 cm")
+    assert not readme_examples.same("0.015523938388818053 east", "0.01552393838881805 west")
 
 
 def setup_commands():
