@@ -51,16 +51,37 @@ def unit_registry():
     """pint's registry, created once and only when a unit is typed.
 
     Decimal arithmetic makes conversions exact where the definitions are
-    (100ft is 30.48 m, not 30.479999999999997).
+    (100ft is 30.48 m, not 30.479999999999997). pint only ever sees single
+    numbers here, so it is imported without its NumPy/SciPy integration
+    (which would triple the cost of a one-liner with a unit), and its parsed
+    definitions are cached on disk where pint can (its ``:auto:`` folder).
     """
     global _registry
     if _registry is None:
         import decimal
 
-        import pint
-
-        _registry = pint.UnitRegistry(non_int_type=decimal.Decimal)
+        pint = _import_pint_without_arrays()
+        try:
+            _registry = pint.UnitRegistry(non_int_type=decimal.Decimal, cache_folder=":auto:")
+        except Exception:  # an unwritable cache folder must not stop the calculation
+            _registry = pint.UnitRegistry(non_int_type=decimal.Decimal)
     return _registry
+
+
+def _import_pint_without_arrays():
+    import sys
+
+    if "pint" in sys.modules:
+        return sys.modules["pint"]
+    blocked = [name for name in ("numpy", "scipy") if name not in sys.modules]
+    for name in blocked:
+        sys.modules[name] = None  # makes `import numpy` inside pint fail: pint then runs without it
+    try:
+        import pint
+    finally:
+        for name in blocked:
+            del sys.modules[name]
+    return pint
 
 
 def _finite(option: str, value: float, text: str) -> float:
@@ -80,9 +101,8 @@ def parse_quantity(text: str, option: str, kind: Kind) -> float:
         raise InputError(option, f"cannot read {text!r}; expected {kind.examples}")
     import decimal
 
-    import pint
-
     ureg = unit_registry()
+    pint = _import_pint_without_arrays()
     try:
         unit = ureg.parse_units(match["unit"].replace("·", "*").replace("μ", "µ"))
         quantity = decimal.Decimal(match["number"]) * unit

@@ -259,8 +259,7 @@ def write_table(report: Report, out, digits: int) -> None:
 
         raise InputError("sweep", f"{report.count} cases are too many for a table (at most {MAX_TABLE_ROWS}); "
                                   "use --csv, --json or --plain")
-    console = _console(out)
-    console.print(Text(report.title, style="bold"))
+    parts = [Text(report.title, style="bold")]
     if report.count == 1 and not report.swept:
         tables = [_inputs_table(report, digits)] + ([_results_table(report, digits)] if report.rows else [])
     else:
@@ -268,13 +267,15 @@ def write_table(report: Report, out, digits: int) -> None:
         tables = ([_inputs_table(report, digits, keys=fixed)] if fixed else []) + [_sweep_table(report, digits)]
     tables += [_extra_table(header, rows) for header, rows in report.extra_tables]
     for table in tables:
-        console.print(table)
-        console.print()
+        parts += [table, Text()]
     if report.model:
-        console.print(Text(report.model, style="dim"))
+        parts.append(Text(report.model, style="dim"))
     if report.count == 1 and any(r.exact and (r.first or r.second) for r in report.rows):
-        console.print(Text("vs exact: |approximation/exact − 1| for the highest order shown", style="dim"))
-    console.print()
+        parts.append(Text("vs exact: |approximation/exact − 1| for the highest order shown", style="dim"))
+    parts.append(Text())
+    from rich.console import Group
+
+    _console(out).print(Group(*parts))  # one pass through Rich's renderer
 
 
 def emit(report: Report, fmt: str, digits: int = DEFAULT_DIGITS, out=None, err=None) -> None:

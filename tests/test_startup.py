@@ -1,0 +1,53 @@
+"""One-liners stay light: a scalar command imports no heavy library (checked in
+``sys.modules`` of a real subprocess; the timing targets live in benchmarks/)."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+HEAVY = ("numpy", "sympy", "scipy", "pint", "matplotlib", "plotext")
+
+PROBE = """
+import json, sys
+sys.argv = ["rotframe"] + json.loads(sys.argv[1])
+from rotframe.cli.app import main
+try:
+    main()
+except SystemExit:
+    pass
+sys.stderr.write("\\nLOADED " + json.dumps([m for m in %r if m in sys.modules]) + "\\n")
+""" % (HEAVY,)
+
+
+def loaded(*args):
+    done = subprocess.run([sys.executable, "-c", PROBE, json.dumps(list(args))], capture_output=True, text=True,
+                          timeout=120)
+    line = [x for x in done.stderr.splitlines() if x.startswith("LOADED ")][-1]
+    return set(json.loads(line[len("LOADED "):]))
+
+
+@pytest.mark.parametrize("args", [
+    ["fall", "--height", "100", "--lat", "45"],
+    ["fall", "--height", "100", "--lat", "45", "--json"],
+    ["launch", "--speed", "100", "--angle", "45", "--lat", "45N", "--azimuth", "NE"],
+    ["launch", "--height", "100", "--lat", "45", "--csv"],
+    ["range", "--speed", "100", "--lat", "48°51'24\"N", "--plain"],
+    ["foucault", "--length", "67", "--lat", "48.85"],
+    ["plumb"],
+    ["forces", "--lat", "45", "--velocity", "0,100,0", "--mass", "2"],
+    ["demo"],
+    ["--help"],
+    ["fall", "--height", "-1", "--lat", "45"],  # the error path too
+])
+def test_scalar_commands_import_no_heavy_library(args):
+    assert loaded(*args) == set()
+
+
+def test_a_unit_loads_pint_only():
+    assert loaded("fall", "--height", "100ft", "--lat", "45", "--json") == {"pint"}
+
+
+def test_a_sweep_loads_numpy_only():
+    assert loaded("fall", "--height", "10,100", "--lat", "45", "--json") == {"numpy"}
