@@ -139,18 +139,6 @@ def bench_solver():
            detail=f"{per_case_exact*1e9:.0f} ns vs {per_case_ivp*1e6:.0f} µs")
 
 
-def _peak_rss_mb(cmd) -> tuple[float, float]:
-    """Wall time and peak resident memory (MiB) of a child process."""
-    import resource
-
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    start = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    elapsed = time.perf_counter() - start
-    after = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    return elapsed, max(after, before) / 1024
-
-
 def bench_csv():
     import numpy as np
 
@@ -173,36 +161,34 @@ def bench_csv():
         t_savetxt = time.perf_counter() - start
         report(f"csv: {rows} cases to a file vs numpy.savetxt", t_cli / t_savetxt, 3.0,
                detail=f"{t_cli:.2f} s vs {t_savetxt:.2f} s")
-        # Memory: peak RSS of a process for 2.5e5 and 1e6 cases; linear means ~4× the
-        # growth over the interpreter's own footprint.
-        base_cmd = ROTFRAME + ["fall", "--height", "1", "--lat", "45", "--csv"]
-        small_cmd = ROTFRAME + ["fall", "--height", "1:500:1", "--lat", "-89.64:89.64:0.36", "--csv"]
-        _t, base = _run_rss(base_cmd)
-        _t, small = _run_rss(small_cmd)
-        _t, large = _run_rss(cmd)
+        # Memory: peak RSS for 1, 2.5e5 and 1e6 cases. Linear (or better) growth
+        # means the extra memory for 4× the cases is at most ~4× (the fixed cost of
+        # NumPy makes it a little less).
+        base = _peak_rss_mib(ROTFRAME + ["fall", "--height", "1", "--lat", "45", "--csv"])
+        small = _peak_rss_mib(ROTFRAME + ["fall", "--height", "1:500:1", "--lat", "-89.64:89.64:0.36", "--csv"])
+        large = _peak_rss_mib(cmd)
         growth = (large - base) / max(small - base, 1e-9)
-        report("csv memory: 1e6 cases, peak MiB (target ≤ 1024)", large, 1024, detail=f"{large:.0f} MiB")
-        report("csv memory: growth 2.5e5 → 1e6 cases (linear ≈ 4)", growth, 5.0,
+        report("csv memory: 1e6 cases, peak MiB", large, 1024, detail=f"{large:.0f} MiB")
+        report("csv memory: growth 2.5e5 → 1e6 cases (linear: ≤ 4.5)", growth, 4.5,
                detail=f"{base:.0f} / {small:.0f} / {large:.0f} MiB")
 
 
-def _run_rss(cmd):
-    """Peak RSS of one child, measured with /usr/bin/time-like wait4."""
-    start = time.perf_counter()
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL)
-    _pid, _status, usage = os.wait4(proc.pid, 0)
-    return time.perf_counter() - start, usage.ru_maxrss / 1024
+def _peak_rss_mib(cmd) -> float:
+    """Peak resident memory of ``cmd``, read by a fresh interpreter whose only child it is."""
+    probe = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL, check=True);"
+             "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    done = subprocess.run([PYTHON, "-c", probe, *cmd], capture_output=True, text=True, check=True)
+    return int(done.stdout) / 1024
 
 
 BENCHES = {"startup": bench_startup, "completion": bench_completion, "solver": bench_solver, "csv": bench_csv}
 
 if __name__ == "__main__":
-    if os.path.isfile(os.path.join(os.path.dirname(HERE), "core", "__init__.py")):
-        import importlib.util
+    import importlib.util
 
-        origin = importlib.util.find_spec("rotframe").origin or ""
-        if "site-packages" not in origin or os.path.exists(os.path.join(os.path.dirname(origin), "__editable__")):
-            pass
+    if "site-packages" not in (importlib.util.find_spec("rotframe").origin or ""):
+        print("note: rotframe is an editable install; its import hook adds start-up time "
+              "(pip install . for the numbers a user sees)")
     wanted = sys.argv[1:] or list(BENCHES)
     for name, bench in BENCHES.items():
         if any(w in name for w in wanted):

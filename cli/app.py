@@ -108,9 +108,9 @@ def _root(
 
 # ── shared options ──────────────────────────────────────────────────────────
 
-LatOption = Annotated[str, typer.Option("--lat", metavar="LAT",
+LatOption = Annotated[Optional[str], typer.Option("--lat", metavar="LAT",
                                         help="Latitude: 45, -33.87, 45N, 33.87S, 48°51'24\"N, 48d51m24sN; "
-                                             "sweep with a,b,c or START:STOP:STEP.")]
+                                             "sweep with a,b,c or START:STOP:STEP. Required.")]
 GOption = Annotated[str, typer.Option("--g", metavar="G", help="Gravity in m/s² (or with a unit).")]
 OmegaOption = Annotated[str, typer.Option("--omega", metavar="OMEGA",
                                           help="Earth's rotation rate in rad/s (sidereal, IERS).")]
@@ -151,12 +151,14 @@ def command(name: str, help_text: str):
             reports = fn(**kwargs)
             from .render import emit
 
+            reports = reports if isinstance(reports, list) else [reports]
             try:
-                for report in reports if isinstance(reports, list) else [reports]:
+                for report in reports:
                     emit(report, chosen[0] if chosen else "table", output["digits"])
                 sys.stdout.flush()
             except BrokenPipeError:
                 _quiet_broken_pipe()
+            return 1 if any(report.errors for report in reports) else 0
 
         run.__signature__ = signature.replace(parameters=[*signature.parameters.values(), *_OUTPUT_PARAMETERS])
         run.__annotations__ = {p.name: p.annotation for p in run.__signature__.parameters.values()}
@@ -208,25 +210,119 @@ def _vector(text: str, option: str, kind, limit: float):
 
 
 # ── commands ────────────────────────────────────────────────────────────────
+# Each command's options are read by a plan_* function: option texts in, the
+# report builder and its SI arguments out. The same plan serves one invocation
+# and every row of an --input batch (rotframe.cli.batch).
+
+InputOption = Annotated[Optional[str], typer.Option(
+    "--input", metavar="FILE", help="Batch: CSV with a header or JSON Lines (- for stdin); columns named after "
+                                    "the options (height, lat, …), units allowed. One output record per row.")]
+
+
+def _required(texts: dict, name: str, what: str) -> str:
+    text = texts.get(name)
+    if text is None:
+        raise InputError(f"--{name}", f"missing: give {what} (or a '{name}' column in --input)")
+    return text
+
+
+def plan_fall(texts: dict):
+    from .commands import fall_report
+
+    g_value, omega_value = _constants(texts["g"], texts["omega"])
+    return fall_report, dict(height=_read(_required(texts, "height", "--height H"), "--height"),
+                             lat=_lat(_required(texts, "lat", "--lat LAT")), g=g_value, omega=omega_value)
+
+
+def plan_launch(texts: dict):
+    from .commands import launch_report, vertical_report
+
+    g_value, omega_value = _constants(texts["g"], texts["omega"])
+    latitude = _lat(_required(texts, "lat", "--lat LAT"))
+    height, speed, angle = texts.get("height"), texts.get("speed"), texts.get("angle")
+    if height is not None:
+        if speed is not None or angle is not None:
+            raise InputError("--height", "give either --height (vertical throw) or --speed with --angle, not both")
+        return vertical_report, dict(lat=latitude, g=g_value, omega=omega_value, height=_read(height, "--height"))
+    v = _read(_required(texts, "speed", "--speed V with --angle A, or --height H for a vertical throw"), "--speed")
+    elevation = _read(_required(texts, "angle", "the elevation --angle A in degrees, 0 < A ≤ 90"), "--angle")
+    if elevation == 90.0:
+        return vertical_report, dict(lat=latitude, g=g_value, omega=omega_value, speed=v)
+    return launch_report, dict(speed=v, angle=elevation, azimuth=parse_sweep(texts["azimuth"], "--azimuth",
+                                                                            parse_azimuth),
+                               lat=latitude, g=g_value, omega=omega_value)
+
+
+def plan_range(texts: dict):
+    from .commands import launch_report
+
+    g_value, omega_value = _constants(texts["g"], texts["omega"])
+    return launch_report, dict(speed=_read(_required(texts, "speed", "--speed V"), "--speed"),
+                               angle=_read(texts["angle"], "--angle"),
+                               azimuth=parse_sweep(texts["azimuth"], "--azimuth", parse_azimuth),
+                               lat=_lat(_required(texts, "lat", "--lat LAT")), g=g_value, omega=omega_value,
+                               command="range")
+
+
+def plan_foucault(texts: dict):
+    from .commands import foucault_report
+
+    length_value = _read(_required(texts, "length", "--length L"), "--length")
+    g_value, omega_value = _constants(texts["g"], texts["omega"])
+    amplitude = texts.get("amplitude")
+    duration = texts.get("duration")
+    return foucault_report, dict(length=length_value, lat=_lat(_required(texts, "lat", "--lat LAT")),
+                                 amplitude=None if amplitude is None else _read(amplitude, "--amplitude"),
+                                 duration=None if duration is None else _read(duration, "--duration"),
+                                 g=g_value, omega=omega_value)
+
+
+def plan_plumb(texts: dict):
+    from .commands import plumb_report
+
+    g_value, omega_value = _constants(texts["g"], texts["omega"])
+    return plumb_report, dict(lat=_lat(texts["lat"]), g=g_value, omega=omega_value,
+                              radius=_read(texts["radius"], "--radius"))
+
+
+def plan_forces(texts: dict):
+    from .commands import forces_report
+
+    mass = texts.get("mass")
+    return forces_report, dict(
+        lat=_lat(_required(texts, "lat", "--lat LAT")),
+        velocity=_vector(_required(texts, "velocity", "--velocity VS,VE,VU"), "--velocity", SPEED, 1e8),
+        position=_vector(texts["position"], "--position", LENGTH, 1e12),
+        mass=None if mass is None else _read(mass, "--mass", sweep=False),  # one body: no sweep
+        omega=_read(texts["omega"], "--omega"))
+
+
+def _run(plan, texts: dict, input_file):
+    """One report from the options, or a batch report from --input rows."""
+    if input_file is None:
+        builder, arguments = plan(texts)
+        return builder(**arguments)
+    from .batch import run_batch
+
+    return run_batch(plan.__name__.removeprefix("plan_"), plan, texts, input_file)
 
 
 @command("fall", "Body dropped from rest at --height (mex61, mex63): east and south deflection.")
 def fall_command(
-    height: Annotated[str, typer.Option("--height", metavar="H", help="Drop height (100, 100ft, 0.3 km).")],
-    lat: LatOption,
+    height: Annotated[Optional[str], typer.Option("--height", metavar="H",
+                                                  help="Drop height (100, 100ft, 0.3 km). Required.")] = None,
+    lat: LatOption = None,
     g: GOption = DEFAULT_G,
     omega: OmegaOption = DEFAULT_OMEGA,
+    input_file: InputOption = None,
 ):
-    from .commands import fall_report
-
-    g_value, omega_value = _constants(g, omega)
-    return fall_report(_read(height, "--height"), _lat(lat), g_value, omega_value)
+    return _run(plan_fall, dict(height=height, lat=lat, g=g, omega=omega), input_file)
 
 
 @command("launch", "Projectile fired at --speed and --angle toward --azimuth (mex65, mex66), or thrown "
                    "straight up to --height (mex62).")
 def launch_command(
-    lat: LatOption,
+    lat: LatOption = None,
     speed: Annotated[Optional[str], typer.Option("--speed", metavar="V", help="Launch speed (100, 300km/h).")] = None,
     angle: Annotated[Optional[str], typer.Option("--angle", metavar="A",
                                                  help="Elevation in degrees, 0 < A ≤ 90 (90: vertical).")] = None,
@@ -237,49 +333,32 @@ def launch_command(
                                                   help="Thrown straight up to this height (mex62).")] = None,
     g: GOption = DEFAULT_G,
     omega: OmegaOption = DEFAULT_OMEGA,
+    input_file: InputOption = None,
 ):
-    from .commands import launch_report, vertical_report
-
-    g_value, omega_value = _constants(g, omega)
-    latitude = _lat(lat)
-    if height is not None:
-        if speed is not None or angle is not None:
-            raise InputError("--height", "give either --height (vertical throw) or --speed with --angle, not both")
-        return vertical_report(latitude, g_value, omega_value, height=_read(height, "--height"))
-    if speed is None:
-        raise InputError("--speed", "missing: give --speed V with --angle A, or --height H for a vertical throw")
-    v = _read(speed, "--speed")
-    if angle is None:
-        raise InputError("--angle", "missing: give the elevation in degrees, 0 < A ≤ 90")
-    elevation = _read(angle, "--angle")
-    if elevation == 90.0:
-        return vertical_report(latitude, g_value, omega_value, speed=v)
-    return launch_report(v, elevation, parse_sweep(azimuth, "--azimuth", parse_azimuth), latitude, g_value,
-                         omega_value)
+    return _run(plan_launch, dict(lat=lat, speed=speed, angle=angle, azimuth=azimuth, height=height, g=g,
+                                  omega=omega), input_file)
 
 
 @command("range", "Range of a projectile and its change by the Coriolis force (mex65, mex66).")
 def range_command(
-    speed: Annotated[str, typer.Option("--speed", metavar="V", help="Launch speed (100, 300km/h).")],
-    lat: LatOption,
+    speed: Annotated[Optional[str], typer.Option("--speed", metavar="V",
+                                                 help="Launch speed (100, 300km/h). Required.")] = None,
+    lat: LatOption = None,
     angle: Annotated[str, typer.Option("--angle", metavar="A", help="Elevation in degrees, 0 < A ≤ 90.")] = "45",
     azimuth: Annotated[str, typer.Option("--azimuth", metavar="Z", autocompletion=_complete_azimuth,
                                          help="Degrees clockwise from north, or a compass point.")] = "90",
     g: GOption = DEFAULT_G,
     omega: OmegaOption = DEFAULT_OMEGA,
+    input_file: InputOption = None,
 ):
-    from .commands import launch_report
-
-    v, elevation = _read(speed, "--speed"), _read(angle, "--angle")
-    g_value, omega_value = _constants(g, omega)
-    return launch_report(v, elevation, parse_sweep(azimuth, "--azimuth", parse_azimuth), _lat(lat), g_value,
-                         omega_value, command="range")
+    return _run(plan_range, dict(speed=speed, lat=lat, angle=angle, azimuth=azimuth, g=g, omega=omega), input_file)
 
 
 @command("foucault", "Foucault pendulum (mex64): swing, precession rate and sense, turn of the swing plane.")
 def foucault_command(
-    length: Annotated[str, typer.Option("--length", metavar="L", help="Pendulum length (67, 220ft).")],
-    lat: LatOption,
+    length: Annotated[Optional[str], typer.Option("--length", metavar="L",
+                                                  help="Pendulum length (67, 220ft). Required.")] = None,
+    lat: LatOption = None,
     amplitude: Annotated[Optional[str], typer.Option("--amplitude", metavar="X0",
                                                      help="Release displacement x₀ (default L/20).")] = None,
     duration: Annotated[Optional[str], typer.Option("--duration", metavar="T",
@@ -287,14 +366,10 @@ def foucault_command(
                                                          "day; 24h, 90min).")] = None,
     g: GOption = DEFAULT_G,
     omega: OmegaOption = DEFAULT_OMEGA,
+    input_file: InputOption = None,
 ):
-    from .commands import foucault_report
-
-    length_value = _read(length, "--length")
-    amplitude_value = None if amplitude is None else _read(amplitude, "--amplitude")
-    duration_value = None if duration is None else _read(duration, "--duration")
-    g_value, omega_value = _constants(g, omega)
-    return foucault_report(length_value, _lat(lat), amplitude_value, duration_value, g_value, omega_value)
+    return _run(plan_foucault, dict(length=length, lat=lat, amplitude=amplitude, duration=duration, g=g,
+                                    omega=omega), input_file)
 
 
 @command("plumb", "Plumb line (mex170): its angle from the direction to the centre, and the largest one.")
@@ -304,30 +379,26 @@ def plumb_command(
     omega: OmegaOption = DEFAULT_OMEGA,
     radius: Annotated[str, typer.Option("--radius", metavar="R", help="Earth radius (default 6.371e6 m).")]
     = "6.371e6",
+    input_file: InputOption = None,
 ):
-    from .commands import plumb_report
-
-    g_value, omega_value = _constants(g, omega)
-    radius_value = _read(radius, "--radius")
-    return plumb_report(_lat(lat), g_value, omega_value, radius_value)
+    return _run(plan_plumb, dict(lat=lat, g=g, omega=omega, radius=radius), input_file)
 
 
 @command("forces", "Coriolis and centrifugal accelerations (and forces, with --mass) in the local frame (mln22).")
 def forces_command(
-    lat: LatOption,
-    velocity: Annotated[str, typer.Option("--velocity", metavar="VS,VE,VU",
-                                          help="Velocity south,east,up in m/s (units allowed per part).")],
+    lat: LatOption = None,
+    velocity: Annotated[Optional[str], typer.Option("--velocity", metavar="VS,VE,VU",
+                                                    help="Velocity south,east,up in m/s (units allowed per part). "
+                                                         "Required.")] = None,
     position: Annotated[str, typer.Option("--position", metavar="X,Y,Z",
                                           help="Position south,east,up from the local origin, m.")] = "0,0,0",
     mass: Annotated[Optional[str], typer.Option("--mass", metavar="M", help="Mass (2, 500g) for forces in N.")]
     = None,
     omega: OmegaOption = DEFAULT_OMEGA,
+    input_file: InputOption = None,
 ):
-    from .commands import forces_report
-
-    mass_value = None if mass is None else _read(mass, "--mass", sweep=False)  # one body: no sweep
-    return forces_report(_lat(lat), _vector(velocity, "--velocity", SPEED, 1e8),
-                         _vector(position, "--position", LENGTH, 1e12), mass_value, _read(omega, "--omega"))
+    return _run(plan_forces, dict(lat=lat, velocity=velocity, position=position, mass=mass, omega=omega),
+                input_file)
 
 
 @command("demo", "Every seed problem with the seed's own numbers, in tables (mex61 … mex170, mln22).")

@@ -373,11 +373,18 @@ _AXES = ("south", "east", "up")
 def forces_report(lat, velocity, position, mass, omega) -> Report:
     from rotframe.core import forces
 
-    values, count, swept = expand({"latitude_deg": lat, "omega_rad_s": omega})
+    given = {"latitude_deg": lat, "omega_rad_s": omega}
+    given.update((f"velocity_{axis}_m_s", v) for axis, v in zip(_AXES, velocity))
+    given.update((f"position_{axis}_m", r) for axis, r in zip(_AXES, position))
+    if mass is not None:
+        given["mass_kg"] = mass
+    values, count, swept = expand(given)
+    v = tuple(values[f"velocity_{axis}_m_s"] for axis in _AXES)
+    r = tuple(values[f"position_{axis}_m"] for axis in _AXES)
     with core_errors({**COMMON_OPTIONS, "velocity_m_s": "--velocity", "position_m": "--position",
                       "mass_kg": "--mass"}):
-        acc = forces.earth_fictitious(values["latitude_deg"], velocity, position, values["omega_rad_s"])
-        newtons = acc.forces_n(mass) if mass is not None else None
+        acc = forces.earth_fictitious(values["latitude_deg"], v, r, values["omega_rad_s"])
+        newtons = acc.forces_n(values["mass_kg"]) if mass is not None else None
     columns = {}
     for term in ("coriolis", "centrifugal"):
         for axis, component in zip(_AXES, getattr(acc, term)):
@@ -386,10 +393,7 @@ def forces_report(lat, velocity, position, mass, omega) -> Report:
         for term in ("coriolis", "centrifugal"):
             for axis, component in zip(_AXES, getattr(newtons, term)):
                 columns[f"{term}_{axis}_N"] = component + 0.0
-        columns["mass_kg"] = mass
     columns.update(values)
-    columns.update((f"velocity_{axis}_m_s", v) for axis, v in zip(_AXES, velocity))
-    columns.update((f"position_{axis}_m", r) for axis, r in zip(_AXES, position))
     header = ["term", "south", "east", "up"]
     per_kg = lambda v: fmt.unit("m/s²")(v, 3)  # noqa: E731
     rows = []

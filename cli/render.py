@@ -103,26 +103,50 @@ def relative_difference(approx, exact) -> str:
 # ── machine formats ─────────────────────────────────────────────────────────
 
 
-def _json_value(value):
-    if isinstance(value, float) and not math.isfinite(value):
+def _finite_or_none(value):
+    if type(value) is float and (value != value or value in (math.inf, -math.inf)):
         return None
     return value
+
+
+def _merged(report: Report):
+    """Cases and --input error records in input order: ("case", values, warnings)
+    or ("error", (row, column, message)), block by block."""
+    errors = report.errors
+    position = 0
+    row_key = "row" in report.columns
+    for start, stop, columns, warnings in report.blocks():
+        rows = zip(*columns) if columns else iter([()] * (stop - start))
+        for j, values in enumerate(rows):
+            if errors and row_key:
+                row = report.value("row", start + j)
+                while position < len(errors) and errors[position][0] < row:
+                    yield "error", errors[position]
+                    position += 1
+            yield "case", values, warnings[j]
+    for error in errors[position:]:
+        yield "error", error
 
 
 def write_json(report: Report, out) -> None:
     import json
 
-    for i in range(report.count):
-        record = {"command": report.command}
-        record.update((k, _json_value(v)) for k, v in report.record(i).items())
-        record["warnings"] = report.warnings(i)
-        out.write(json.dumps(record, ensure_ascii=False, allow_nan=False) + "\n")
+    keys = list(report.columns)
+    dumps = json.JSONEncoder(ensure_ascii=False, allow_nan=False).encode
+    for item in _merged(report):
+        if item[0] == "error":
+            row, column, message = item[1]
+            record = {"command": report.command, "row": row, "column": column, "error": message}
+        else:
+            record = {"command": report.command, **dict(zip(keys, map(_finite_or_none, item[1]))),
+                      "warnings": item[2]}
+        out.write(dumps(record) + "\n")
 
 
 def _csv_cell(value) -> str:
-    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+    if value is None or (type(value) is float and not math.isfinite(value)):
         return ""
-    text = repr(value) if isinstance(value, float) else str(value)
+    text = repr(value) if type(value) is float else str(value)
     if any(ch in text for ch in ',"\n'):
         text = '"' + text.replace('"', '""') + '"'
     return text
@@ -130,21 +154,41 @@ def _csv_cell(value) -> str:
 
 def write_csv(report: Report, out) -> None:
     keys = list(report.columns)
-    out.write(",".join(keys + ["warnings"]) + "\n")
-    for i in range(report.count):
-        cells = [_csv_cell(report.value(k, i)) for k in keys]
-        cells.append(_csv_cell("; ".join(report.warnings(i))))
+    batch = bool(report.errors) or "row" in keys
+    out.write(",".join(keys + ["warnings"] + (["error"] if batch else [])) + "\n")
+    width = len(keys)
+    fast = {i for i, k in enumerate(keys) if not isinstance(report.columns[k], (str, list))}
+    for item in _merged(report):
+        if item[0] == "error":
+            row, column, message = item[1]
+            cells = [str(row) if k == "row" else "" for k in keys] + ["", _csv_cell(f"{column}: {message}")]
+            out.write(",".join(cells) + "\n")
+            continue
+        values, warnings = item[1], item[2]
+        if all(i in fast for i in range(width)) and not warnings:
+            line = ",".join(map(repr, values))  # all floats: the fast path of a big sweep
+            if "n" not in line:  # no nan/inf, which must be empty cells
+                out.write(line + (",\n" if not batch else ",,\n"))
+                continue
+        cells = [_csv_cell(v) for v in values] + [_csv_cell("; ".join(warnings))] + ([""] if batch else [])
         out.write(",".join(cells) + "\n")
 
 
 def write_plain(report: Report, out) -> None:
-    for i in range(report.count):
-        if i:
+    keys = list(report.columns)
+    first = True
+    for item in _merged(report):
+        if not first:
             out.write("\n")
+        first = False
         out.write(f"command\t{report.command}\n")
-        for key, value in report.record(i).items():
-            out.write(f"{key}\t{_csv_cell(value) if isinstance(value, float) else value}\n")
-        for warning in report.warnings(i):
+        if item[0] == "error":
+            row, column, message = item[1]
+            out.write(f"row\t{row}\ncolumn\t{column}\nerror\t{message}\n")
+            continue
+        for key, value in zip(keys, item[1]):
+            out.write(f"{key}\t{_csv_cell(value) if type(value) is float else value}\n")
+        for warning in item[2]:
             out.write(f"warning\t{warning}\n")
 
 
@@ -241,10 +285,13 @@ def _sweep_table(report: Report, digits: int):
     from rich.table import Table
 
     table = Table(box=box.SIMPLE_HEAD, padding=(0, 1), pad_edge=False, show_edge=False)
-    for header, _key, _fmt in report.sweep_columns:
+    columns = list(report.sweep_columns)
+    if "row" in report.columns:  # an --input batch: say which row each line is
+        columns.insert(0, ("row", "row", lambda v, d: str(v)))
+    for header, _key, _fmt in columns:
         table.add_column(header, justify="right")
     for i in range(report.count):
-        table.add_row(*(fmt(report.value(key, i), digits) for _h, key, fmt in report.sweep_columns))
+        table.add_row(*(fmt(report.value(key, i), digits) for _h, key, fmt in columns))
     return table
 
 
@@ -268,6 +315,10 @@ def write_table(report: Report, out, digits: int) -> None:
     tables += [_extra_table(header, rows) for header, rows in report.extra_tables]
     for table in tables:
         parts += [table, Text()]
+    for row, column, message in report.errors:
+        parts.append(Text(f"row {row}: error: {column + ': ' if column else ''}{message}", style="bold"))
+    if report.errors:
+        parts.append(Text())
     if report.model:
         parts.append(Text(report.model, style="dim"))
     if report.count == 1 and any(r.exact and (r.first or r.second) for r in report.rows):

@@ -14,12 +14,25 @@ from .errors import InputError
 from .parsing import MAX_CASES
 
 
+class Column(list):
+    """One value per case, from the rows of ``--input``: zipped, not swept."""
+
+
 def expand(named_values: dict[str, Any]) -> tuple[dict[str, Any], int, list[str]]:
     """Cartesian product of the swept values, first option varying slowest.
 
     Returns the values (floats when nothing is swept, else flat NumPy arrays of
-    equal length), the number of cases and the names that were swept.
+    equal length), the number of cases and the names that were swept. Columns
+    (``--input`` rows) are taken case by case instead.
     """
+    columns = [name for name, value in named_values.items() if isinstance(value, Column)]
+    if columns:
+        import numpy as np
+
+        count = len(named_values[columns[0]])
+        out = {name: np.asarray(value, dtype=float) if isinstance(value, Column) else np.full(count, value, float)
+               for name, value in named_values.items()}
+        return out, count, columns
     swept = [name for name, value in named_values.items() if isinstance(value, list)]
     if not swept:
         return dict(named_values), 1, []
@@ -66,7 +79,8 @@ class Report:
 
     def __init__(self, command: str, title: str, model: str, columns: dict[str, Any], count: int,
                  swept: list[str] = (), checks: list[Check] = (), inputs=(), rows=(), sweep_columns=(),
-                 extra_tables=(), first_label: str = "1st order in ω", second_label: str = "2nd order"):
+                 extra_tables=(), first_label: str = "1st order in ω", second_label: str = "2nd order",
+                 errors=()):
         self.command, self.title, self.model, self.columns, self.count = command, title, model, columns, count
         self.swept = list(swept)
         self.checks = list(checks)
@@ -75,6 +89,9 @@ class Report:
         self.sweep_columns = list(sweep_columns)  # (header, key, format)
         self.extra_tables = list(extra_tables)  # (header, rows) for views of their own
         self.first_label, self.second_label = first_label, second_label
+        # --input batches: bad rows as (row number, column, message), in row order;
+        # the good rows' numbers are then the column "row".
+        self.errors = list(errors)
 
     def value(self, key: str, i: int):
         column = self.columns[key]
@@ -95,3 +112,35 @@ class Report:
 
     def record(self, i: int) -> dict[str, Any]:
         return {key: self.value(key, i) for key in self.columns}
+
+    def column_block(self, key: str, start: int, stop: int) -> list:
+        """Python values of one column for cases start…stop−1 (a few thousand at a
+        time keeps a million-case sweep's memory flat)."""
+        column = self.columns[key]
+        if isinstance(column, (str, float, int, bool)) or column is None:
+            return [column] * (stop - start)
+        block = column[start:stop]
+        return block.tolist() if hasattr(block, "tolist") else list(block)
+
+    def warning_block(self, start: int, stop: int) -> list[list[str]]:
+        """The warnings of cases start…stop−1, one list per case."""
+        out = [[] for _ in range(stop - start)]
+        for check in self.checks:
+            when = check.when
+            if not hasattr(when, "__len__"):
+                hits = range(stop - start) if bool(when) else ()
+            else:
+                import numpy as np
+
+                hits = np.flatnonzero(np.asarray(when[start:stop])).tolist()
+            for j in hits:
+                value = self.value(check.key, start + j) if check.key else None
+                out[j].append(check.template.format(value=value))
+        return out
+
+    def blocks(self, size: int = 8192):
+        """(start, stop, column lists, warning lists) for consecutive blocks of cases."""
+        keys = list(self.columns)
+        for start in range(0, self.count, size):
+            stop = min(start + size, self.count)
+            yield start, stop, [self.column_block(k, start, stop) for k in keys], self.warning_block(start, stop)

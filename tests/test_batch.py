@@ -1,0 +1,123 @@
+"""--input: a CSV or JSON Lines batch, in input order, bad rows reported, not lost."""
+
+import csv
+import io
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from rotframe.cli.app import app
+from rotframe.core import fall, forces, launch, plumb
+
+runner = CliRunner()
+
+
+def run(*args, stdin=None):
+    return runner.invoke(app, list(args), input=stdin)
+
+
+def records(result):
+    return [json.loads(line) for line in result.stdout.splitlines()]
+
+
+def write(tmp_path, name, text):
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+def test_csv_rows_in_order_with_units_and_defaults(tmp_path):
+    path = write(tmp_path, "drops.csv", "height,lat\n100,45\n100ft,33.87S\n50,\n")
+    result = run("fall", "--input", path, "--lat", "10", "--json")
+    assert result.exit_code == 0, result.stderr
+    rows = records(result)
+    assert [r["row"] for r in rows] == [1, 2, 3]
+    assert [(r["height_m"], r["latitude_deg"]) for r in rows] == [(100.0, 45.0), (30.48, -33.87), (50.0, 10.0)]
+    for r in rows:  # the same numbers as one call per row
+        one = fall.fall_from_rest(r["height_m"], r["latitude_deg"])
+        assert r["east_exact_m"] == pytest.approx(one.east_exact_m, rel=1e-14)
+        assert r["south_exact_m"] == pytest.approx(one.south_exact_m, rel=1e-13)
+
+
+def test_bad_rows_become_error_records_and_exit_1(tmp_path):
+    path = write(tmp_path, "drops.csv", "height,lat\n100,45\n-5,45\n20,95E\n30,30\n")
+    result = run("fall", "--input", path, "--json")
+    assert result.exit_code == 1
+    rows = records(result)
+    assert [r["row"] for r in rows] == [1, 2, 3, 4]
+    assert rows[1] == {"command": "fall", "row": 2, "column": "height",
+                       "error": "-5 is out of range; expected a height from 1e-9 m to 1e8 m"}
+    assert rows[2]["column"] == "lat" and "latitude" in rows[2]["error"]
+    assert rows[3]["height_m"] == 30.0 and "error" not in rows[3]
+
+
+def test_csv_output_of_a_batch_has_row_and_error_columns(tmp_path):
+    path = write(tmp_path, "drops.csv", "height,lat\n100,45\nabc,45\n")
+    result = run("fall", "--input", path, "--csv")
+    assert result.exit_code == 1
+    table = list(csv.DictReader(io.StringIO(result.stdout)))
+    assert [t["row"] for t in table] == ["1", "2"]
+    assert table[0]["error"] == "" and float(table[0]["height_m"]) == 100.0
+    assert table[1]["height_m"] == "" and table[1]["error"].startswith("height: cannot read 'abc'")
+
+
+def test_table_lists_the_errors_after_the_rows(tmp_path):
+    path = write(tmp_path, "drops.csv", "height,lat\n100,45\n0,45\n")
+    result = run("fall", "--input", path)
+    assert result.exit_code == 1
+    assert "row 2: error: height: 0 is out of range" in result.stdout
+
+
+def test_json_lines_from_stdin_with_compass_points():
+    lines = [{"speed": 100, "angle": 45, "lat": "45N"}, {"speed": "300km/h", "angle": 30, "azimuth": "NE", "lat": -30},
+             "garbage", {"speed": 100, "angle": 45, "lat": 45, "azimuth": "sideways"}]
+    text = "\n".join(line if isinstance(line, str) else json.dumps(line) for line in lines) + "\n"
+    result = run("launch", "--input", "-", "--json", stdin=text)
+    assert result.exit_code == 1
+    rows = records(result)
+    assert [r["row"] for r in rows] == [1, 2, 3, 4]
+    core = launch.launch(300 / 3.6, 30.0, -30.0, 45.0)
+    assert rows[1]["right_exact_m"] == pytest.approx(core.right_exact_m, rel=1e-13)
+    assert "JSON" in rows[2]["error"] and rows[3]["column"] == "azimuth"
+
+
+def test_vector_columns(tmp_path):
+    path = write(tmp_path, "moving.csv", 'lat,velocity,mass\n45,"0,100,0",2\n-30,"10,0,-5",1\n')
+    rows = records(run("forces", "--input", path, "--json"))
+    core = forces.earth_fictitious(-30.0, (10.0, 0.0, -5.0))
+    assert rows[1]["coriolis_east_m_s2"] == pytest.approx(core.coriolis[1], rel=1e-14)
+    assert rows[0]["coriolis_up_N"] == pytest.approx(2 * forces.earth_fictitious(45.0, (0.0, 100.0, 0.0)).coriolis[2])
+
+
+def test_a_check_across_inputs_fails_only_its_row(tmp_path):
+    path = write(tmp_path, "plumb.csv", "lat,omega\n45,7.292115e-5\n45,0.01\n30,\n")
+    result = run("plumb", "--input", path, "--json")
+    assert result.exit_code == 1
+    rows = records(result)
+    assert "error" in rows[1] and rows[1]["row"] == 2
+    assert rows[2]["deviation_exact_arcsec"] == pytest.approx(plumb.plumb(30.0).deviation_exact_arcsec, rel=1e-14)
+
+
+@pytest.mark.parametrize("content, message", [
+    ("heigth,lat\n1,2\n", "unknown column 'heigth'"),
+    ("", "is empty"),
+    ("height,height\n1,2\n", "distinct"),
+])
+def test_whole_file_problems_exit_2(tmp_path, content, message):
+    result = run("fall", "--input", write(tmp_path, "x.csv", content), "--json")
+    assert result.exit_code == 2 and message in result.stderr and result.stdout == ""
+
+
+def test_missing_file_and_sweep_with_input(tmp_path):
+    result = run("fall", "--input", str(tmp_path / "nope.csv"))
+    assert result.exit_code == 2 and "--input" in result.stderr and "cannot read" in result.stderr
+    path = write(tmp_path, "x.csv", "height\n1\n")
+    result = run("fall", "--input", path, "--lat", "10,20")
+    assert result.exit_code == 2 and "--lat" in result.stderr
+
+
+def test_one_kind_per_batch(tmp_path):
+    path = write(tmp_path, "mixed.csv", "speed,angle,lat\n100,45,45\n40,90,45\n")
+    rows = records(run("launch", "--input", path, "--json"))
+    assert "range_m" in rows[0] and "different kind" in rows[1]["error"]
