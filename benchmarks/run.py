@@ -181,7 +181,17 @@ def _peak_rss_mib(cmd) -> float:
     return int(done.stdout) / 1024
 
 
-BENCHES = {"startup": bench_startup, "completion": bench_completion, "solver": bench_solver, "csv": bench_csv}
+def bench_derive():
+    """Every `rotframe derive` system runs within a few seconds (target: 10 s each, SymPy import included)."""
+    for system in ("rotating", "meridian", "parabola", "fall", "launch"):
+        start = time.perf_counter()
+        subprocess.run(ROTFRAME + ["derive", system], stdout=subprocess.DEVNULL, check=True)
+        elapsed = time.perf_counter() - start
+        report(f"derive {system}: seconds", elapsed, 10.0, detail=f"{elapsed:.2f} s")
+
+
+BENCHES = {"startup": bench_startup, "completion": bench_completion, "solver": bench_solver, "csv": bench_csv,
+           "derive": bench_derive}
 
 if __name__ == "__main__":
     import importlib.util

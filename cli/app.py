@@ -401,6 +401,52 @@ def forces_command(
                 input_file)
 
 
+def _complete_system(incomplete: str):
+    from .derive import SYSTEMS
+
+    return [name for name in SYSTEMS if name.startswith(incomplete)]
+
+
+@app.command("derive", help="Worked derivations with SymPy: rotating (mex171), meridian (mln23), parabola "
+                            "(mex172), fall and launch (the perturbation series behind rotframe.core).")
+def derive_command(
+    system: Annotated[str, typer.Argument(metavar="SYSTEM", autocompletion=_complete_system,
+                                          help="rotating, meridian, parabola, fall or launch.")],
+    potential: Annotated[Optional[str], typer.Option(
+        "--potential", metavar="V", help="Potential in x, y, z for rotating/meridian, e.g. 'm*g*z' or "
+                                         "'k/2*(x^2+y^2+z^2)'.")] = None,
+    lat: Annotated[Optional[str], typer.Option("--lat", metavar="LAT", help="Substitute the latitude.")] = None,
+    omega: Annotated[Optional[str], typer.Option("--omega", metavar="OMEGA", help="Substitute ω (rad/s).")] = None,
+    g: Annotated[Optional[str], typer.Option("--g", metavar="G", help="Substitute g (m/s²).")] = None,
+    a: Annotated[Optional[str], typer.Option("-A", metavar="A", help="Substitute the parabola's A (1/m).")] = None,
+    latex: Annotated[bool, typer.Option("--latex", help="LaTeX for slides and notes.")] = False,
+    json_output: Annotated[bool, typer.Option("--json", help="JSON Lines: each step as text and LaTeX.")] = False,
+):
+    from .derive import SYSTEMS, build, render
+
+    if system not in SYSTEMS:
+        raise InputError("SYSTEM", f"{system!r} is not one of {', '.join(SYSTEMS)}")
+    if latex and json_output:
+        raise InputError("--json", "choose one of --latex and --json")
+    derivation = build(system, potential, None if lat is None else parse_latitude(lat, "--lat"),
+                       None if omega is None else _read(omega, "--omega", sweep=False),
+                       None if g is None else _read(g, "--g", sweep=False),
+                       None if a is None else _positive_number(a, "-A"))
+    try:
+        render(derivation, "latex" if latex else "json" if json_output else "panels")
+        sys.stdout.flush()
+    except BrokenPipeError:
+        _quiet_broken_pipe()
+    return 0 if derivation.verified else 1
+
+
+def _positive_number(text: str, option: str) -> float:
+    value = parsing.parse_quantity(text, option, parsing.Kind("1 / meter", "a number in 1/m, e.g. 0.5"))
+    if not 0 < value < 1e12:
+        raise InputError(option, f"{value:g} is out of range; expected a number in 1/m, > 0")
+    return value
+
+
 @command("demo", "Every seed problem with the seed's own numbers, in tables (mex61 … mex170, mln22).")
 def demo_command():
     from .demo import demo_reports

@@ -58,3 +58,13 @@ def test_random_argument_lists(args):
     result = runner.invoke(app, args)
     assert result.exit_code in (0, 2), (args, result.stdout, result.stderr, result.exception)
     assert "Traceback" not in result.stderr
+
+
+@settings(max_examples=150, deadline=None)
+@given(potential=st.one_of(st.text(max_size=30), st.sampled_from(["m*g*z", "k*(x^2+y^2)/2", "-G*M*m/r", "x**",
+                                                                 "sin(", "((x)", "2^^3", "1e999*x"])),
+       system=st.sampled_from(["rotating", "meridian"]))
+def test_any_potential_exits_0_or_2_without_traceback(potential, system):
+    result = runner.invoke(app, ["derive", system, "--potential", potential, "--json"])
+    assert result.exit_code in (0, 2), (potential, result.stdout, result.stderr, result.exception)
+    assert "Traceback" not in result.stderr
