@@ -48,8 +48,10 @@ class Derivation:
         if result:
             self.results.append(len(self.steps) - 1)
 
-    def check(self, what: str, difference) -> bool:
-        ok = _is_zero(difference)
+    def check(self, what: str, difference, exact: bool = True) -> bool:
+        """Record whether ``difference`` is zero: simplified by SymPy, or (exact=False,
+        for radicals SymPy cannot reduce) evaluated to 60 digits at rational points."""
+        ok = _is_zero(difference) if exact else _vanishes_numerically(difference)
         self.checks.append((what, ok))
         return ok
 
@@ -78,15 +80,17 @@ def _subs(value, values):
 def _is_zero(expr) -> bool:
     if isinstance(expr, sp.MatrixBase):
         return all(_is_zero(e) for e in expr)
-    simplified = sp.simplify(sp.expand(expr))
-    if simplified == 0:
-        return True
-    # What SymPy cannot reduce (nested radicals) is evaluated to 60 digits at
-    # three sets of rational values for its symbols.
-    symbols = sorted(simplified.free_symbols, key=str)
+    return sp.simplify(sp.expand(expr)) == 0
+
+
+def _vanishes_numerically(expr) -> bool:
+    """Zero to 45 digits at three sets of rational values of its symbols."""
+    if isinstance(expr, sp.MatrixBase):
+        return all(_vanishes_numerically(e) for e in expr)
+    symbols = sorted(expr.free_symbols, key=str)
     for trial in range(3):
         values = {s: sp.Rational(3 + 2 * trial + k, 7 + trial) for k, s in enumerate(symbols)}
-        if abs(sp.N(simplified.subs(values), 60)) > sp.Float("1e-45"):
+        if abs(sp.N(expr.subs(values), 60)) > sp.Float("1e-45"):
             return False
     return True
 
@@ -289,10 +293,9 @@ def launch_series() -> Derivation:
             east_right - 4 * omega * V ** 3 * s * sp.sin(alpha) ** 2 * sp.cos(alpha) / g ** 2)
     R = 2 * V ** 2 * sp.sin(alpha) * sp.cos(alpha) / g
     mex66 = sp.sqrt(2 * R ** 3 / g) * omega * c * (sp.sqrt(sp.cot(alpha)) - sp.tan(alpha) ** sp.Rational(3, 2) / 3)
-    # SymPy will not take the half-integer powers apart for a general α, so the
-    # identity is checked exactly at several elevations.
-    d.check("due east, ΔR = √(2R³/g) ω cos λ [cot^½ α − ⅓ tan^{3/2} α] (mex66)",
-            sp.Matrix([(east_along - mex66).subs(alpha, a) for a in (sp.pi / 7, sp.pi / 5, sp.pi / 3, 2 * sp.pi / 5)]))
+    # SymPy will not take the half-integer powers apart, so this identity is
+    # checked to 45 digits at rational values of every symbol.
+    d.check("due east, ΔR = √(2R³/g) ω cos λ [cot^½ α − ⅓ tan^{3/2} α] (mex66)", east_along - mex66, exact=False)
     d.step("Due east (A_z = 90°): mex65 and mex66", [sp.Eq(sp.Symbol("d_right"), east_right),
                                                      sp.Eq(sp.Symbol("Delta_R"), east_along)])
     return d

@@ -27,6 +27,8 @@ def test_a_wrong_identity_is_caught():
     d = symbolic.Derivation("x", "x")
     assert d.check("wrong", sp.sin(lam) ** 2 + sp.cos(lam) ** 2 - 1) is True
     assert d.check("wrong", sp.sin(lam) - sp.cos(lam)) is False
+    assert d.check("numeric", sp.sqrt(sp.cot(lam)) * sp.tan(lam) ** sp.Rational(1, 2) - 1, exact=False) is True
+    assert d.check("numeric, wrong", sp.sqrt(sp.cot(lam)) - 1, exact=False) is False
     assert not d.verified
 
 
