@@ -135,19 +135,39 @@ _OUTPUT_PARAMETERS = [
 ]
 
 
-def command(name: str, help_text: str):
+_PLOT_PARAMETERS = [
+    inspect.Parameter("plot", inspect.Parameter.KEYWORD_ONLY, default=False,
+                      annotation=Annotated[bool, typer.Option("--plot", help="Draw the result in the terminal.")]),
+    inspect.Parameter("save", inspect.Parameter.KEYWORD_ONLY, default=None,
+                      annotation=Annotated[Optional[str], typer.Option(
+                          "--save", metavar="FILE", help="Write a picture: FILE.png, .svg or .pdf.")]),
+    inspect.Parameter("force", inspect.Parameter.KEYWORD_ONLY, default=False,
+                      annotation=Annotated[bool, typer.Option("--force", help="Let --save overwrite a file.")]),
+]
+
+
+def command(name: str, help_text: str, pictures: bool = True):
     """Register ``fn`` (returning one Report or a list) with the shared output options."""
 
     def decorate(fn):
         signature = inspect.signature(fn, eval_str=True)  # annotations are strings here
+        extra = _OUTPUT_PARAMETERS + (_PLOT_PARAMETERS if pictures else [])
 
         @functools.wraps(fn)
         def run(**kwargs):
-            output = {p.name: kwargs.pop(p.name) for p in _OUTPUT_PARAMETERS}
+            output = {p.name: kwargs.pop(p.name) for p in extra}
             chosen = [flag for flag, on in (("json", output["json_output"]), ("csv", output["csv_output"]),
                                             ("plain", output["plain_output"])) if on]
             if len(chosen) > 1:
                 raise InputError("--" + chosen[1], "choose one of --json, --csv and --plain")
+            if output.get("plot") and chosen:
+                raise InputError("--plot", f"draws for people; it cannot share stdout with --{chosen[0]} "
+                                           "(use --save FILE for a picture)")
+            save_format = None
+            if output.get("save") is not None:
+                from .plots import check_save_path
+
+                save_format = check_save_path(output["save"], output["force"])
             reports = fn(**kwargs)
             from .render import emit
 
@@ -155,16 +175,32 @@ def command(name: str, help_text: str):
             try:
                 for report in reports:
                     emit(report, chosen[0] if chosen else "table", output["digits"])
+                    if output.get("plot") or save_format:
+                        _draw(report, output.get("plot"), output.get("save"), save_format)
                 sys.stdout.flush()
             except BrokenPipeError:
                 _quiet_broken_pipe()
             return 1 if any(report.errors for report in reports) else 0
 
-        run.__signature__ = signature.replace(parameters=[*signature.parameters.values(), *_OUTPUT_PARAMETERS])
+        run.__signature__ = signature.replace(parameters=[*signature.parameters.values(), *extra])
         run.__annotations__ = {p.name: p.annotation for p in run.__signature__.parameters.values()}
         return app.command(name, help=help_text)(run)
 
     return decorate
+
+
+def _draw(report, plot: bool, path, save_format) -> None:
+    from . import plots
+    from .figures import figure_for
+
+    if report.count == 0:
+        return
+    figure = figure_for(report)
+    if plot:
+        sys.stdout.write(plots.terminal(figure))
+    if save_format:
+        plots.save(figure, path, save_format)
+        sys.stderr.write(f"rotframe {report.command}: wrote {path}\n")
 
 
 def _lat(text: str, option: str = "--lat"):
@@ -447,7 +483,8 @@ def _positive_number(text: str, option: str) -> float:
     return value
 
 
-@command("demo", "Every seed problem with the seed's own numbers, in tables (mex61 … mex170, mln22).")
+@command("demo", "Every seed problem with the seed's own numbers, in tables (mex61 … mex170, mln22).",
+         pictures=False)
 def demo_command():
     from .demo import demo_reports
 

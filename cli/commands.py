@@ -113,17 +113,9 @@ def fall_report(height, lat, g, omega) -> Report:
     )
 
 
-_COMPASS16 = ["N", "NNE", "NE", "ENE", "E", "ESE", "SE", "SSE", "S", "SSW", "SW", "WSW", "W", "WNW", "NW", "NNW"]
-
-
-def compass_name(azimuth_deg: float) -> str:
-    """Nearest of the 16 compass points: 90 → 'E'."""
-    return _COMPASS16[round((azimuth_deg % 360) / 22.5) % 16]
-
-
 def _right_left(azimuth_deg) -> fmt.Callable:
     if isinstance(azimuth_deg, float):
-        right, left = compass_name(azimuth_deg + 90), compass_name(azimuth_deg - 90)
+        right, left = fmt.compass_point_name(azimuth_deg + 90), fmt.compass_point_name(azimuth_deg - 90)
         return fmt.directed(f"right ({right})", f"left ({left})")
     return fmt.directed("right", "left")
 
@@ -185,7 +177,7 @@ def launch_report(speed, angle, azimuth, lat, g, omega, command="launch") -> Rep
         swept=swept,
         checks=checks,
         inputs=[("speed", "speed_m_s", fmt.given("m/s")), ("elevation", "angle_deg", fmt.given("°")),
-                ("azimuth", "azimuth_deg", lambda v, d: f"{fmt.given('°')(v, d)} ({compass_name(v)})"),
+                ("azimuth", "azimuth_deg", lambda v, d: f"{fmt.given('°')(v, d)} ({fmt.compass_point_name(v)})"),
                 ("latitude", "latitude_deg", fmt.latitude), *_constants_inputs()],
         rows=rows,
         sweep_columns=[
@@ -221,6 +213,7 @@ def vertical_report(lat, g, omega, height=None, speed=None) -> Report:
     east, south = fmt.directed("east", "west"), fmt.directed("south", "north")
     return Report(
         command="launch",
+        figure_kind="vertical",
         title="Thrown straight up (mex62)",
         model=f"{MODEL_FIRST} (mex62); {MODEL_UNIFORM}",
         columns=columns,

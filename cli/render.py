@@ -45,6 +45,14 @@ def length(value: float, digits: int) -> str:
     return f"{significant(value, digits)} m"
 
 
+_COMPASS16 = ["N", "NNE", "NE", "ENE", "E", "ESE", "SE", "SSE", "S", "SSW", "SW", "WSW", "W", "WNW", "NW", "NNW"]
+
+
+def compass_point_name(azimuth_deg: float) -> str:
+    """Nearest of the 16 compass points: 90 → 'E'."""
+    return _COMPASS16[round((azimuth_deg % 360) / 22.5) % 16]
+
+
 def directed(positive: str, negative: str) -> Callable[[float, int], str]:
     """Format a signed length as magnitude plus direction: '1.55 cm east', '3 mm west'."""
 

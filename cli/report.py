@@ -80,7 +80,7 @@ class Report:
     def __init__(self, command: str, title: str, model: str, columns: dict[str, Any], count: int,
                  swept: list[str] = (), checks: list[Check] = (), inputs=(), rows=(), sweep_columns=(),
                  extra_tables=(), first_label: str = "1st order in ω", second_label: str = "2nd order",
-                 errors=()):
+                 errors=(), figure_kind: str | None = None):
         self.command, self.title, self.model, self.columns, self.count = command, title, model, columns, count
         self.swept = list(swept)
         self.checks = list(checks)
@@ -92,6 +92,7 @@ class Report:
         # --input batches: bad rows as (row number, column, message), in row order;
         # the good rows' numbers are then the column "row".
         self.errors = list(errors)
+        self.figure_kind = figure_kind or command  # which picture --plot/--save draw
 
     def value(self, key: str, i: int):
         column = self.columns[key]

@@ -60,3 +60,13 @@ def fall_from_rest(
         fall_time_exact_s=exact.time_s,
         perturbation=abs(w) * t_fall,
     )
+
+
+def second_order_south_path(t_s, height_m, lat_deg, g_m_s2=STANDARD_GRAVITY_M_S2,
+                            omega_rad_s=EARTH_ROTATION_RATE_RAD_S):
+    """South displacement (m) at time t of the drop, second order in ω (mex63):
+    x₂(t) = ω² sin λ cos λ (h t²/2 + g t⁴/8), Coriolis and centrifugal together."""
+    xp, t, h, lat, g, w = inputs(t_s, height_m, lat_deg, g_m_s2, omega_rad_s)
+    s, c = latitude_sincos(xp, lat)
+    t2 = t * t
+    return w * w * s * c * (h * t2 / 2 + g * t2 * t2 / 8)

@@ -442,3 +442,16 @@ def apex(
     tau = _safeguarded_newton(xp, rate_and_slope, lo, hi, 0.0 * t_flat, t_flat)
     t = t_flat + tau
     return Apex(time_s=t, position_m=problem.position(t))
+
+
+def first_order_path(t_s, position_m, velocity_m_s, lat_deg, g_m_s2=STANDARD_GRAVITY_M_S2,
+                     omega_rad_s=EARTH_ROTATION_RATE_RAD_S):
+    """Position (m) at ``t_s`` to first order in ω: the flat parabola plus
+    ω r₁(t), r₁ = −n̂ × (v₀ t² − g ẑ t³/3) (the Coriolis force on the parabola)."""
+    problem, t = _problem(position_m, velocity_m_s, lat_deg, g_m_s2, omega_rad_s, t_s)
+    v0, g, w = problem.v0, problem.g, problem.omega
+    t2 = t * t
+    drive = (v0[0] * t2, v0[1] * t2, v0[2] * t2 - g * t2 * t / 3)
+    r1 = axis_cross(problem.s, problem.c, drive)
+    flat = (problem.r0[0] + v0[0] * t, problem.r0[1] + v0[1] * t, problem.r0[2] + v0[2] * t - 0.5 * g * t2)
+    return tuple(flat[i] - w * r1[i] for i in range(3))

@@ -51,3 +51,14 @@ def test_a_unit_loads_pint_only():
 
 def test_a_sweep_loads_numpy_only():
     assert loaded("fall", "--height", "10,100", "--lat", "45", "--json") == {"numpy"}
+
+
+def test_pictures_load_their_library_only(tmp_path):
+    saved = loaded("fall", "--height", "100", "--lat", "45", "--save", str(tmp_path / "f.png"))
+    assert "matplotlib" in saved and "plotext" not in saved and "sympy" not in saved
+    drawn = loaded("plumb", "--plot")
+    assert "plotext" in drawn and "matplotlib" not in drawn
+
+
+def test_derive_loads_sympy_and_nothing_numeric():
+    assert loaded("derive", "parabola") == {"sympy"}
