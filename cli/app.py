@@ -77,16 +77,32 @@ def _quiet_broken_pipe():
     sys.exit(0)
 
 
-app = typer.Typer(
+_APP_SETTINGS = dict(
     cls=RotframeGroup,
     pretty_exceptions_enable=False,
     name="rotframe",
     help="Dynamics on the rotating Earth: Coriolis deflection of falling and thrown bodies, projectiles, "
          "the Foucault pendulum, the plumb line and fictitious forces. Local frame: x south, y east, z up.",
     no_args_is_help=True,
-    add_completion=True,
     context_settings={"help_option_names": ["-h", "--help"]},
 )
+app = typer.Typer(add_completion=True, **_APP_SETTINGS)
+_COMMANDS: dict[str, tuple] = {}  # name → (callback, command settings), for one-command apps
+
+
+def _register(name: str, callback, **settings):
+    _COMMANDS[name] = (callback, settings)
+    return app.command(name, **settings)(callback)
+
+
+def _one_command_app(name: str, completion: bool = False):
+    """An app with only the command being run: Typer builds every command's
+    Click object on each call, which for all of them costs a few milliseconds."""
+    solo = typer.Typer(add_completion=completion, **_APP_SETTINGS)
+    solo.callback()(_root)
+    callback, settings = _COMMANDS[name]
+    solo.command(name, **settings)(callback)
+    return solo
 
 
 def _version(value: bool):
@@ -184,7 +200,7 @@ def command(name: str, help_text: str, pictures: bool = True):
 
         run.__signature__ = signature.replace(parameters=[*signature.parameters.values(), *extra])
         run.__annotations__ = {p.name: p.annotation for p in run.__signature__.parameters.values()}
-        return app.command(name, help=help_text)(run)
+        return _register(name, run, help=help_text)
 
     return decorate
 
@@ -443,8 +459,6 @@ def _complete_system(incomplete: str):
     return [name for name in SYSTEMS if name.startswith(incomplete)]
 
 
-@app.command("derive", help="Worked derivations with SymPy: rotating (mex171), meridian (mln23), parabola "
-                            "(mex172), fall and launch (the perturbation series behind rotframe.core).")
 def derive_command(
     system: Annotated[str, typer.Argument(metavar="SYSTEM", autocompletion=_complete_system,
                                           help="rotating, meridian, parabola, fall or launch.")],
@@ -476,6 +490,11 @@ def derive_command(
     return 0 if derivation.verified else 1
 
 
+_register("derive", derive_command,
+          help="Worked derivations with SymPy: rotating (mex171), meridian (mln23), parabola (mex172), fall and "
+               "launch (the perturbation series behind rotframe.core).")
+
+
 def _positive_number(text: str, option: str) -> float:
     value = parsing.parse_quantity(text, option, parsing.Kind("1 / meter", "a number in 1/m, e.g. 0.5"))
     if not 0 < value < 1e12:
@@ -491,6 +510,36 @@ def demo_command():
     return demo_reports()
 
 
+def _names_app():
+    """Command names and help only: all TAB needs to complete the first word."""
+    names = typer.Typer(add_completion=True, **_APP_SETTINGS)  # True: Typer's shell support comes with it
+    names.callback()(_root)
+    for name, (_callback, settings) in _COMMANDS.items():
+        names.command(name, **settings)(lambda: None)
+    return names
+
+
+def _words_before_completion() -> list[str] | None:
+    """The words already typed when a shell asks for completions (None: not completing)."""
+    if "_ROTFRAME_COMPLETE" not in os.environ:
+        return None
+    if "COMP_WORDS" in os.environ:  # bash
+        words = os.environ["COMP_WORDS"].split()
+        return words[:int(os.environ.get("COMP_CWORD", len(words)))]
+    line = os.environ.get("_TYPER_COMPLETE_ARGS", "")  # zsh, fish, PowerShell
+    words = line.split()
+    return words if line.endswith(" ") else words[:-1]
+
+
 def main():
-    """Console-script entry point."""
-    app()
+    """Console-script entry point: the app, or a smaller one where that is all a call needs."""
+    before = _words_before_completion()
+    if before is None:
+        name = _command_name(sys.argv[1:])
+        (_one_command_app(name) if name in _COMMANDS else app)()
+    elif len(before) <= 1:
+        _names_app()()
+    elif before[1] in _COMMANDS:
+        _one_command_app(before[1], completion=True)()
+    else:
+        app()

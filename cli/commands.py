@@ -41,6 +41,16 @@ def _earth_radius():
     return EARTH_MEAN_RADIUS_M
 
 
+def _trajectory_checks(r, time_exact, size, size_key: str, what: str) -> list[Check]:
+    """The validity warnings of every trajectory: ωT, no landing, flat Earth."""
+    return [
+        _perturbation_check(r.perturbation),
+        _no_landing_check(time_exact),
+        Check(size > FLAT_EARTH_FRACTION * _earth_radius(),
+              what + " {value:.4g} m exceeds 1% of the Earth's radius: flat, uniform gravity is strained", size_key),
+    ]
+
+
 def _no_landing_check(time_exact) -> Check:
     return Check(time_exact != time_exact,  # NaN: the solver found no return to the ground
                  "the exact solution never returns to the ground (the rotation carries the body away)")
@@ -85,13 +95,7 @@ def fall_report(height, lat, g, omega) -> Report:
         columns=columns,
         count=count,
         swept=swept,
-        checks=[
-            _perturbation_check(r.perturbation),
-            _no_landing_check(r.fall_time_exact_s),
-            Check(values["height_m"] > FLAT_EARTH_FRACTION * _earth_radius(),
-                  "height {value:.4g} m exceeds 1% of the Earth's radius: flat, uniform gravity is strained",
-                  "height_m"),
-        ],
+        checks=_trajectory_checks(r, r.fall_time_exact_s, values["height_m"], "height_m", "height"),
         inputs=[("height", "height_m", fmt.given("m")), ("latitude", "latitude_deg", fmt.latitude),
                 *_constants_inputs()],
         rows=[
@@ -131,12 +135,7 @@ def launch_report(speed, angle, azimuth, lat, g, omega, command="launch") -> Rep
                           values["g_m_s2"], values["omega_rad_s"])
     right = _right_left(values["azimuth_deg"])
     longer = fmt.directed("longer", "shorter")
-    checks = [
-        _perturbation_check(r.perturbation),
-        _no_landing_check(r.flight_time_exact_s),
-        Check(r.range_m > FLAT_EARTH_FRACTION * _earth_radius(),
-              "range {value:.4g} m exceeds 1% of the Earth's radius: flat, uniform gravity is strained", "range_m"),
-    ]
+    checks = _trajectory_checks(r, r.flight_time_exact_s, r.range_m, "range_m", "range")
     if command == "range":
         columns = {
             "speed_m_s": values["speed_m_s"], "angle_deg": values["angle_deg"], "latitude_deg": values["latitude_deg"],
@@ -219,13 +218,7 @@ def vertical_report(lat, g, omega, height=None, speed=None) -> Report:
         columns=columns,
         count=count,
         swept=swept,
-        checks=[
-            _perturbation_check(r.perturbation),
-            _no_landing_check(r.flight_time_exact_s),
-            Check(r.apex_height_m > FLAT_EARTH_FRACTION * _earth_radius(),
-                  "height {value:.4g} m exceeds 1% of the Earth's radius: flat, uniform gravity is strained",
-                  "apex_height_m"),
-        ],
+        checks=_trajectory_checks(r, r.flight_time_exact_s, r.apex_height_m, "apex_height_m", "height"),
         inputs=[("height reached", "apex_height_m", fmt.given("m")), ("launch speed", "speed_m_s", fmt.unit("m/s")),
                 ("latitude", "latitude_deg", fmt.latitude), *_constants_inputs()],
         rows=[
