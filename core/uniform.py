@@ -107,11 +107,19 @@ class _Angles:
             self.sin = xp.sin(theta)
             half = xp.sin(0.5 * theta)
             self.one_minus_cos = 2.0 * half * half
-        else:
-            u = theta * theta
-            self.sin = theta * _horner(_SIN_COEFFS[:terms], u)
-            self.one_minus_cos = u * _horner(_OMC_COEFFS[:terms], u)
-        self.a, self.b = rotation_integrals(xp, theta, terms)
+            self.a, self.b = rotation_integrals(xp, theta, terms)
+            return
+        # Two series serve all four: with sin θ = θ(1 + u S₁) and 1 − cos θ =
+        # u(½ + u O₁), u = θ², the integrals are A = θ(S₁ + ½ + u O₁) and
+        # B = u(O₁ − S₁), sums of like-signed leading terms (no cancellation).
+        u = theta * theta
+        s1 = _horner(_SIN_COEFFS[1:terms + 1], u)
+        o1 = _horner(_OMC_COEFFS[1:terms + 1], u)
+        u_o1 = u * o1
+        self.sin = theta * (1.0 + u * s1)
+        self.one_minus_cos = u * (0.5 + u_o1)
+        self.a = theta * (s1 + 0.5 + u_o1)
+        self.b = u * (o1 - s1)
 
 
 class _Problem:
@@ -370,12 +378,8 @@ def _solve_landing(problem) -> Landing:
     largest_theta = _largest(xp, abs(problem.omega) * 1.5 * t_flat)
     if largest_theta < 0.1:
         problem.terms = _terms_needed(largest_theta)
-        # Start from the first-order shift (saves a Newton step): to first order
-        # in ω the deviation is −ω t² (n̂×v₀)_z − (ω t³/3)(n̂×a₀)_z.
-        w, t2 = problem.omega, t_flat * t_flat
-        first_order = -w * t2 * (problem.kv[2] + t_flat * problem.ka[2] / 3) / w_land
-        # |f''| ≤ g (1 + 2θ + θ²) and |f'| ≥ W (1 − 2θ): g/W bounds f''/2f' with room.
-        delta, converged = _newton_small_rotation(xp, height_and_rate, g / w_land, first_order)
+        delta, converged = _newton_small_rotation(xp, height_and_rate, g / w_land,
+                                                  _second_order_shift(problem, t_flat, w_land))
     if not converged:
         problem.terms = False
         delta = _bracketed_landing_shift(xp, problem, height_and_rate, t_flat, z0, vz)
@@ -385,6 +389,27 @@ def _solve_landing(problem) -> Landing:
     displacement = (v0[0] * delta + dev[0], v0[1] * delta + dev[1], 0.0 * delta)
     position = (problem.r0[0] + v0[0] * t + dev[0], problem.r0[1] + v0[1] * t + dev[1], 0.0 * t)
     return Landing(time_s=t, flat_time_s=t_flat, time_shift_s=delta, position_m=position, displacement_m=displacement)
+
+
+def _second_order_shift(problem, t0, descent):
+    """The landing-time shift to second order in ω, from the series of the closed
+    form (sin θ ≈ θ, 1 − cos θ ≈ θ²/2, A ≈ θ/3, B ≈ θ²/8): two Newton steps from
+    here reach rounding where three were needed from the flat-Earth time.
+
+    With the deviation z(t) = ω D₁(t) + ω² D₂(t) + …, where
+    D₁ = −t² (n̂×v₀)_z − t³ (n̂×a₀)_z/3 and
+    D₂ = t³ (n̂×(n̂×v₀))_z/2 − t² (n̂×(n̂×r₀))_z/2 + t⁴ (n̂×(n̂×a₀))_z/8,
+    the root of −Wδ − gδ²/2 + z(t₀ + δ) is δ₁ = ωD₁/W, then
+    δ = δ₁ + (ω²D₂ + ωD₁′ δ₁ − gδ₁²/2)/W.
+    """
+    w, g = problem.omega, problem.g
+    kv, k2v, ka, k2a, k2r = problem.kv[2], problem.k2v[2], problem.ka[2], problem.k2a[2], problem._k2r[2]
+    t2 = t0 * t0
+    first = w * t2 * (-kv - t0 * ka / 3)
+    slope = w * t0 * (-2 * kv - t0 * ka)
+    second = w * w * t2 * (t0 * k2v / 2 - k2r / 2 + t2 * k2a / 8)
+    delta1 = first / descent
+    return delta1 + (second + slope * delta1 - 0.5 * g * delta1 * delta1) / descent
 
 
 def _bracketed_landing_shift(xp, problem, height_and_rate, t_flat, z0, vz):
