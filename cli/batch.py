@@ -134,7 +134,7 @@ def _consistent(planned, errors):
         if given and len(given) != len(planned):
             for number, _b, args in planned:
                 if args[key] is None:
-                    errors.append((number, key, f"empty here but given in other rows; give it in every row"))
+                    errors.append((number, key, "empty here but given in other rows; give it in every row"))
             planned = given
     return planned, errors
 

@@ -127,4 +127,6 @@ def parse_potential(text: str, option: str = "--potential"):
     result = expression(0)
     if position != len(tokens):
         raise InputError(option, f"unexpected {tokens[position][1]!r} in {text!r}")
+    if result.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+        raise InputError(option, f"{text!r} is not finite (a division by zero?)")
     return result

@@ -95,11 +95,6 @@ def degrees(value: float, digits: int) -> str:
     return f"{significant(value, digits)}°"
 
 
-def exact_number(value: float, digits: int) -> str:
-    """Constants are shown as given (ω = 7.292115e-05 rad/s), not rounded."""
-    return repr(float(value))
-
-
 def relative_difference(approx, exact) -> str:
     if approx is None or exact is None:
         return ""

@@ -50,10 +50,6 @@ class ScalarMath:
         return a if a >= b else b
 
     @staticmethod
-    def minimum(a, b):
-        return a if a <= b else b
-
-    @staticmethod
     def asarray(value, dtype=None):
         return float(value)
 
@@ -85,8 +81,6 @@ class Result:
         return f"{type(self).__name__}({inner})"
 
 
-def is_scalar(value) -> bool:
-    return type(value) in _SCALAR_TYPES
 
 
 def namespace(*values):
@@ -151,9 +145,6 @@ def require_positive(xp, name: str, value) -> None:
     require_finite(xp, name, value)
 
 
-def require_nonnegative(xp, name: str, value) -> None:
-    require(xp, name, value, value >= 0, "a finite number >= 0")
-    require_finite(xp, name, value)
 
 
 def sincos_deg(xp, angle_deg):

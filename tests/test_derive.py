@@ -122,7 +122,8 @@ def test_potential_reaches_the_equations():
 
 INJECTIONS = ["__import__('os').system('touch /tmp/rotframe_pwned')", "lambda: 0", "x.__class__", "().__class__",
               "exec('1')", "eval('1')", "open('/etc/passwd')", "x; import os", "x if 1 else 0", "[x for x in y]",
-              "{}", "'a'", "x @ y", "sympify('x')", "Symbol('x')", "9**9**9**9", "x" * 500, "x\\ny", "$x", "x==y"]
+              "{}", "'a'", "x @ y", "sympify('x')", "Symbol('x')", "9**9**9**9", "x" * 500, "x\\ny", "$x", "x==y",
+              "0/0", "x/0", "log(0)"]
 
 
 @pytest.mark.parametrize("text", INJECTIONS)
