@@ -9,6 +9,8 @@ from __future__ import annotations
 import contextlib
 import math
 
+from rotframe.core.constants import EARTH_MEAN_RADIUS_M
+
 from . import render as fmt
 from .errors import InputError
 from .report import Check, Report, Row, expand
@@ -25,7 +27,7 @@ MODEL_UNIFORM = "exact: uniform model r̈ = −g ẑ − 2ω⃗×ṙ − ω⃗×
 @contextlib.contextmanager
 def core_errors(options: dict[str, str]):
     """Turn the core's InvalidInput (naming e.g. ``height_m``) into an InputError naming ``--height``."""
-    from rotframe.core._backend import InvalidInput
+    from rotframe.core import InvalidInput
 
     try:
         yield
@@ -35,18 +37,12 @@ def core_errors(options: dict[str, str]):
         raise InputError(options.get(name, name), text) from None
 
 
-def _earth_radius():
-    from rotframe.core.constants import EARTH_MEAN_RADIUS_M
-
-    return EARTH_MEAN_RADIUS_M
-
-
 def _trajectory_checks(r, time_exact, size, size_key: str, what: str) -> list[Check]:
     """The validity warnings of every trajectory: ωT, no landing, flat Earth."""
     return [
         _perturbation_check(r.perturbation),
         _no_landing_check(time_exact),
-        Check(size > FLAT_EARTH_FRACTION * _earth_radius(),
+        Check(size > FLAT_EARTH_FRACTION * EARTH_MEAN_RADIUS_M,
               what + " {value:.4g} m exceeds 1% of the Earth's radius: flat, uniform gravity is strained", size_key),
     ]
 

@@ -342,7 +342,7 @@ def emit(report: Report, fmt: str, digits: int = DEFAULT_DIGITS, out=None, err=N
     else:
         write_table(report, out, digits)
     for check in report.checks:
-        hits = check_hits(report, check)
+        hits = report.hits(check)
         if not hits:
             continue
         first = hits[0]
@@ -350,12 +350,3 @@ def emit(report: Report, fmt: str, digits: int = DEFAULT_DIGITS, out=None, err=N
         scope = f" (in {len(hits)} of {report.count} cases; first: case {first + 1})" if report.count > 1 else ""
         err.write(f"rotframe {report.command}: warning: {message}{scope}\n")
 
-
-def check_hits(report: Report, check) -> list[int]:
-    """Indices of the cases a warning applies to."""
-    when = check.when
-    if not hasattr(when, "__len__"):
-        return list(range(report.count)) if bool(when) else []
-    import numpy as np
-
-    return np.flatnonzero(np.asarray(when)).tolist()

@@ -101,16 +101,6 @@ class Report:
         item = column[i]
         return item.item() if hasattr(item, "item") else item
 
-    def warnings(self, i: int) -> list[str]:
-        out = []
-        for check in self.checks:
-            when = check.when
-            hit = bool(when) if isinstance(when, bool) or not hasattr(when, "__len__") else bool(when[i])
-            if hit:
-                value = self.value(check.key, i) if check.key else None
-                out.append(check.template.format(value=value))
-        return out
-
     def record(self, i: int) -> dict[str, Any]:
         return {key: self.value(key, i) for key in self.columns}
 
@@ -123,18 +113,21 @@ class Report:
         block = column[start:stop]
         return block.tolist() if hasattr(block, "tolist") else list(block)
 
+    def hits(self, check: Check, start: int = 0, stop: int | None = None) -> list[int]:
+        """Which of the cases start…stop−1 a warning applies to (offsets from start)."""
+        stop = self.count if stop is None else stop
+        when = check.when
+        if not hasattr(when, "__len__"):
+            return list(range(stop - start)) if bool(when) else []
+        import numpy as np
+
+        return np.flatnonzero(np.asarray(when[start:stop])).tolist()
+
     def warning_block(self, start: int, stop: int) -> list[list[str]]:
         """The warnings of cases start…stop−1, one list per case."""
         out = [[] for _ in range(stop - start)]
         for check in self.checks:
-            when = check.when
-            if not hasattr(when, "__len__"):
-                hits = range(stop - start) if bool(when) else ()
-            else:
-                import numpy as np
-
-                hits = np.flatnonzero(np.asarray(when[start:stop])).tolist()
-            for j in hits:
+            for j in self.hits(check, start, stop):
                 value = self.value(check.key, start + j) if check.key else None
                 out[j].append(check.template.format(value=value))
         return out
