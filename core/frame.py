@@ -40,10 +40,24 @@ def latitude_sincos(xp, lat_deg):
     return xp.sin(lam), xp.where(abs(lat_deg) == 90, 0.0, xp.cos(lam))
 
 
+def is_zero(x) -> bool:
+    """An exact Python-float zero: a component known to vanish (e.g. of r₀ = 0),
+    which the closed form then skips instead of multiplying arrays by it."""
+    return type(x) is float and x == 0.0
+
+
+def times(a, b):
+    return 0.0 if is_zero(a) or is_zero(b) else a * b
+
+
+def plus(a, b):
+    return b if is_zero(a) else a if is_zero(b) else a + b
+
+
 def axis_cross(s, c, v):
     """n̂ × v for the unit rotation axis n̂ = (−cos λ, 0, sin λ)."""
     vx, vy, vz = v
-    return (-s * vy, s * vx + c * vz, -c * vy)
+    return (-times(s, vy), plus(times(s, vx), times(c, vz)), -times(c, vy))
 
 
 def axis_cross2(s, c, v):

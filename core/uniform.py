@@ -30,7 +30,7 @@ from functools import cached_property
 
 from ._backend import Result, ScalarMath, inputs, require, require_finite, require_latitude
 from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
-from .frame import axis_cross, axis_cross2, latitude_sincos
+from .frame import axis_cross, axis_cross2, is_zero, latitude_sincos, plus, times
 
 _EPS = 2.220446049250313e-16
 
@@ -139,12 +139,12 @@ class _Problem:
     def a0(self):
         """Acceleration at rest at r₀: −g ẑ − ω² n̂ × (n̂ × r₀)."""
         w2, k2r = self.omega * self.omega, self._k2r
-        return (-w2 * k2r[0], -w2 * k2r[1], -self.g - w2 * k2r[2])
+        return (-times(w2, k2r[0]), -times(w2, k2r[1]), plus(-self.g, -times(w2, k2r[2])))
 
     @cached_property
     def centrifugal0(self):
         w2 = self.omega * self.omega
-        return tuple(-0.5 * w2 * k for k in self._k2r)
+        return tuple(-times(0.5 * w2, k) for k in self._k2r)
 
     @cached_property
     def kv(self):
@@ -165,13 +165,14 @@ class _Problem:
     @cached_property
     def _b(self):
         """v(t) = R(−θ) u with u = v₀ + t b, b = a₀ − ω n̂ × v₀."""
-        return tuple(self.a0[i] - self.omega * self.kv[i] for i in range(3))
+        return tuple(plus(self.a0[i], -times(self.omega, self.kv[i])) for i in range(3))
 
     @cached_property
     def _vz(self):
         """The z row of R(−θ) u: v_z = u_z + sin θ · c u_y − (1 − cos θ) · c (c u_z + s u_x)."""
         s, c, v0, b = self.s, self.c, self.v0, self._b
-        return (v0[2], b[2], c * v0[1], c * b[1], c * (c * v0[2] + s * v0[0]), c * (c * b[2] + s * b[0]))
+        return (v0[2], b[2], times(c, v0[1]), times(c, b[1]), times(c, plus(times(c, v0[2]), times(s, v0[0]))),
+                times(c, plus(times(c, b[2]), times(s, b[0]))))
 
     def angles(self, t) -> _Angles:
         return _Angles(self.xp, self.omega, t, self.terms)
@@ -181,8 +182,8 @@ class _Problem:
         q = angles or self.angles(t)
         t2 = t * t
         return tuple(
-            t * (q.one_minus_cos * self.k2v[i] - q.sin * self.kv[i])
-            + t2 * (self.centrifugal0[i] - q.a * self.ka[i] + q.b * self.k2a[i])
+            plus(times(t, plus(times(q.one_minus_cos, self.k2v[i]), -times(q.sin, self.kv[i]))),
+                 times(t2, plus(self.centrifugal0[i], plus(-times(q.a, self.ka[i]), times(q.b, self.k2a[i])))))
             for i in axes
         )
 
@@ -207,7 +208,8 @@ class _Problem:
         """v_z(t) alone, from the precomputed z row of R(−θ)."""
         q = angles or self.angles(t)
         uz0, uz1, y0, y1, m0, m1 = self._vz
-        return uz0 + t * uz1 + q.sin * (y0 + t * y1) - q.one_minus_cos * (m0 + t * m1)
+        return plus(plus(uz0, times(t, uz1)), plus(times(q.sin, plus(y0, times(t, y1))),
+                                                   -times(q.one_minus_cos, plus(m0, times(t, m1)))))
 
     def acceleration(self, t):
         """The equation of motion evaluated on the solution (for Newton steps)."""
@@ -226,6 +228,9 @@ class _Problem:
 def _problem(position_m, velocity_m_s, lat_deg, g_m_s2, omega_rad_s, t_s=0.0):
     """The problem and the time ``t_s`` converted to the same back end."""
     xp, x0, y0, z0, vx, vy, vz, lat, g, w, t = inputs(*position_m, *velocity_m_s, lat_deg, g_m_s2, omega_rad_s, t_s)
+    # Components given as plain zeros stay plain zeros: the closed form skips them.
+    x0, y0, z0, vx, vy, vz = (0.0 if type(given) in (float, int) and given == 0 else value
+                              for given, value in zip((*position_m, *velocity_m_s), (x0, y0, z0, vx, vy, vz)))
     require_latitude(xp, lat)
     require(xp, "g_m_s2", g, g > 0, "a finite number > 0")
     named = (("g_m_s2", g), ("omega_rad_s", w), ("position_m", x0), ("position_m", y0), ("position_m", z0),
@@ -345,10 +350,11 @@ def _in_chunks(problem, solve, result_type):
     size = int(xp.prod(shape)) if shape else 1
     if size <= 2 * _CHUNK:
         return solve(problem)
-    flat = [xp.broadcast_to(f, shape).ravel() for f in fields]
+    # Arrays are cut into chunks; single values (and exact zeros) pass as they are.
+    flat = [f if xp.ndim(f) == 0 else xp.broadcast_to(f, shape).ravel() for f in fields]
     parts = []
     for start in range(0, size, _CHUNK):
-        s, c, g, w, x0, y0, z0, vx, vy, vz = (f[start:start + _CHUNK] for f in flat)
+        s, c, g, w, x0, y0, z0, vx, vy, vz = (f if xp.ndim(f) == 0 else f[start:start + _CHUNK] for f in flat)
         parts.append(solve(_Problem(xp, s, c, g, w, (x0, y0, z0), (vx, vy, vz))))
 
     def joined(values):
