@@ -219,12 +219,19 @@ def _landing(terms, T0, order: int):
     path = sum((eps ** k * terms[k] for k in range(len(terms))), sp.zeros(3, 1))
     shifts = sp.symbols(f"T1:{order + 1}")
     T = T0 + sum(eps ** (k + 1) * shifts[k] for k in range(order))
-    z_series = sp.series(path[2].subs(t, T), eps, 0, order + 1).removeO()
+
+    def truncated(expr):
+        # The path is a polynomial in t, so at t = T a polynomial in ε: expand
+        # and keep the orders wanted (much faster than sp.series).
+        expanded = sp.expand(expr)
+        return sum((expanded.coeff(eps, k) * eps ** k for k in range(order + 1)), sp.Integer(0))
+
+    z_series = truncated(path[2].subs(t, T))
     solution = {}
     for k in range(1, order + 1):
         coefficient = sp.expand(z_series.coeff(eps, k).subs(solution))
         solution[shifts[k - 1]] = sp.solve(coefficient, shifts[k - 1])[0]
-    point = [sp.series(path[i].subs(t, T), eps, 0, order + 1).removeO().subs(solution) for i in range(2)]
+    point = [truncated(truncated(path[i].subs(t, T)).subs(solution)) for i in range(2)]
     time = T.subs(solution)
     return [sp.expand(p) for p in point], sp.expand(time), eps
 
@@ -298,6 +305,16 @@ def launch_series() -> Derivation:
     d.check("due east, ΔR = √(2R³/g) ω cos λ [cot^½ α − ⅓ tan^{3/2} α] (mex66)", east_along - mex66, exact=False)
     d.step("Due east (A_z = 90°): mex65 and mex66", [sp.Eq(sp.Symbol("d_right"), east_right),
                                                      sp.Eq(sp.Symbol("Delta_R"), east_along)])
+    # Second order, due east: beyond the first order rotframe.core tabulates (its
+    # exact solver has every order); tests check it against that solver.
+    v_east = V * sp.Matrix([0, sp.cos(alpha), sp.sin(alpha)])
+    (south2, east2), _time2, eps2 = _landing(_series_solution(sp.zeros(3, 1), v_east, 2), T0, 2)
+    d.check("the second-order series repeats the first-order result due east",
+            sp.Matrix([south2.coeff(eps2, 1) * omega - east_right, east2.coeff(eps2, 1) * omega - east_along]))
+    d.step("Second order in ω, due east: the ω² terms of the deflection south and of the range",
+           [sp.Eq(sp.Symbol("d_right^(2)"), sp.factor(sp.simplify(south2.coeff(eps2, 2))) * omega ** 2),
+            sp.Eq(sp.Symbol("Delta_R^(2)"), sp.factor(sp.simplify(east2.coeff(eps2, 2))) * omega ** 2)],
+           result=True)
     return d
 
 

@@ -138,3 +138,23 @@ def test_bad_system_and_misplaced_potential():
     assert run("pendulum").exit_code == 2
     result = run("parabola", "--potential", "m*g*z")
     assert result.exit_code == 2 and "--potential" in result.stderr
+
+
+def test_second_order_launch_against_the_exact_solver():
+    """First + second order approaches the exact solution with relative error O(ω²)."""
+    derivation = symbolic.launch_series()
+    right2, along2 = (eq.rhs for eq in _result(derivation, "Second order"))
+    right1, along1 = (eq.rhs for eq in _result(derivation, "Due east"))
+    V, alpha = sp.symbols("v_0 alpha", positive=True)
+    args = (V, alpha, lam, g, omega)
+    f = [sp.lambdify(args, e, "math") for e in (right1, along1, right2, along2)]
+    speed, elevation, lat = 300.0, 40.0, 35.0
+    errors_first, errors_second, omegas = [], [], 2e-3 / 2.0 ** np.arange(4)
+    for w in omegas:
+        exact = launch.launch(speed, elevation, lat, 90.0, 9.81, w)
+        values = (speed, math.radians(elevation), math.radians(lat), 9.81, w)
+        r1, a1, r2, a2 = (fn(*values) for fn in f)
+        errors_first.append(abs((r1 / exact.right_exact_m) - 1) + abs((a1 / exact.downrange_exact_m) - 1))
+        errors_second.append(abs(((r1 + r2) / exact.right_exact_m) - 1) + abs(((a1 + a2) / exact.downrange_exact_m) - 1))
+    assert np.polyfit(np.log(omegas), np.log(errors_second), 1)[0] == pytest.approx(2.0, abs=0.1)
+    assert all(e2 < e1 / 10 for e1, e2 in zip(errors_first, errors_second))
