@@ -95,8 +95,8 @@ def fall_report(height, lat, g, omega) -> Report:
         inputs=[("height", "height_m", fmt.given("m")), ("latitude", "latitude_deg", fmt.latitude),
                 *_constants_inputs()],
         rows=[
-            Row("east deflection", east, first="east_first_m", second="east_first_m", exact="east_exact_m"),
-            Row("south deflection", south, second="south_second_m", exact="south_exact_m"),
+            Row("east–west deflection", east, first="east_first_m", second="east_first_m", exact="east_exact_m"),
+            Row("north–south deflection", south, second="south_second_m", exact="south_exact_m"),
             Row("  from Coriolis", south, second="south_second_coriolis_m"),
             Row("  from centrifugal", south, second="south_second_centrifugal_m"),
             Row("fall time", fmt.duration, first="fall_time_s", exact="fall_time_exact_s"),
@@ -160,8 +160,8 @@ def launch_report(speed, angle, azimuth, lat, g, omega, command="launch") -> Rep
     if command == "launch":
         rows += [
             Row("flight time", fmt.duration, first="flight_time_first_s", exact="flight_time_exact_s"),
-            Row("landing point, south", fmt.directed("south", "north"), exact="south_exact_m"),
-            Row("landing point, east", fmt.directed("east", "west"), exact="east_exact_m"),
+            Row("landing point, north–south", fmt.directed("south", "north"), exact="south_exact_m"),
+            Row("landing point, east–west", fmt.directed("east", "west"), exact="east_exact_m"),
         ]
     return Report(
         command=command,
@@ -218,10 +218,10 @@ def vertical_report(lat, g, omega, height=None, speed=None) -> Report:
         inputs=[("height reached", "apex_height_m", fmt.given("m")), ("launch speed", "speed_m_s", fmt.unit("m/s")),
                 ("latitude", "latitude_deg", fmt.latitude), *_constants_inputs()],
         rows=[
-            Row("at the top: east", east, first="apex_east_first_m", exact="apex_east_exact_m"),
-            Row("at the top: south", south, exact="apex_south_exact_m"),
-            Row("on the ground: east", east, first="land_east_first_m", exact="land_east_exact_m"),
-            Row("on the ground: south", south, exact="land_south_exact_m"),
+            Row("at the top: east–west", east, first="apex_east_first_m", exact="apex_east_exact_m"),
+            Row("at the top: north–south", south, exact="apex_south_exact_m"),
+            Row("on the ground: east–west", east, first="land_east_first_m", exact="land_east_exact_m"),
+            Row("on the ground: north–south", south, exact="land_south_exact_m"),
             Row("flight time", fmt.duration, first="flight_time_s", exact="flight_time_exact_s"),
         ],
         sweep_columns=[

@@ -166,11 +166,11 @@ class TestTables:
         assert lines[0] == "Body dropped from rest (mex61: first order; mex63: second order)"
         assert "height     100 m" in text and "latitude   45° N" in text and "g          9.8 m/s²" in text
         assert "ω          7.292115e-05 rad/s" in text
-        row = next(line for line in lines if line.startswith("east deflection"))
-        assert row.split() == ["east", "deflection", "1.55", "cm", "east", "1.55", "cm", "east", "1.55", "cm",
+        row = next(line for line in lines if line.startswith("east–west deflection"))
+        assert row.split() == ["east–west", "deflection", "1.55", "cm", "east", "1.55", "cm", "east", "1.55", "cm",
                                "east", "4.1e-09"]
-        row = next(line for line in lines if line.startswith("south deflection"))
-        assert row.split() == ["south", "deflection", "4.07", "µm", "south", "4.07", "µm", "south", "3.4e-08"]
+        row = next(line for line in lines if line.startswith("north–south deflection"))
+        assert row.split() == ["north–south", "deflection", "4.07", "µm", "south", "4.07", "µm", "south", "3.4e-08"]
         assert "uniform model" in text
 
     def test_launch_table_names_directions(self):
