@@ -40,6 +40,8 @@ class RotframeGroup(TyperGroup):
                               **extra)
         except InputError as error:
             _fail(_command_name(args), str(error))
+        except typer._click.exceptions.NoArgsIsHelpError:
+            sys.exit(USAGE_EXIT)  # the help is already printed: nothing to add
         except typer._click.exceptions.UsageError as error:  # missing/unknown options, bad choices
             command = error.ctx.command_path if error.ctx else prog_name
             _fail(None, error.format_message(), prefix=command)

@@ -390,6 +390,12 @@ def test_internal_error_is_exit_1_without_traceback(monkeypatch):
     assert debug.exit_code == 1 and isinstance(debug.exception, RuntimeError)
 
 
+def test_no_arguments_show_the_help():
+    result = run()
+    assert result.exit_code == 2 and "fall" in result.stdout and "derive" in result.stdout
+    assert "error" not in result.stderr
+
+
 def test_version():
     from rotframe import __version__
 
