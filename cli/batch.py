@@ -93,7 +93,11 @@ def run_batch(command: str, plan, texts: dict, source: str):
         try:
             builder, arguments = plan(merged)
         except InputError as error:
-            errors.append((number, _column(error.option, row), error.message))
+            errors.append((number, error.option.lstrip("-"), error.message))
+            continue
+        swept = [key for key, value in arguments.items() if isinstance(value, list)]
+        if swept:
+            errors.append((number, swept[0], "a list or grid in a row; give one case per row"))
             continue
         planned.append((number, builder, arguments))
     return _build(command, planned, errors)
@@ -101,11 +105,6 @@ def run_batch(command: str, plan, texts: dict, source: str):
 
 def _is_sweep(name: str, text: str) -> bool:
     return name not in ("velocity", "position") and ("," in text or ":" in text)
-
-
-def _column(option: str, row: dict) -> str:
-    name = option.lstrip("-")
-    return name if name in row or option.startswith("--") else option
 
 
 def _build(command, planned, errors):

@@ -117,6 +117,14 @@ def test_missing_file_and_sweep_with_input(tmp_path):
     assert result.exit_code == 2 and "--lat" in result.stderr
 
 
+def test_a_sweep_inside_a_row_is_an_error_record(tmp_path):
+    path = write(tmp_path, "x.csv", 'height,lat\n"10,20",45\n30,45\n')
+    result = run("fall", "--input", path, "--json")
+    rows = records(result)
+    assert result.exit_code == 1 and rows[0]["row"] == 1 and "one case per row" in rows[0]["error"]
+    assert rows[1]["height_m"] == 30.0
+
+
 def test_one_kind_per_batch(tmp_path):
     path = write(tmp_path, "mixed.csv", "speed,angle,lat\n100,45,45\n40,90,45\n")
     rows = records(run("launch", "--input", path, "--json"))
