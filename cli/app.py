@@ -73,10 +73,11 @@ def _fail(command, message, prefix=None):
 
 
 def _quiet_broken_pipe():
-    # The reader went away (`rotframe … | head`): stop quietly, as Unix tools do.
+    # The reader went away (`rotframe … | head`): stop quietly, with status 1 as
+    # Python documents for EPIPE (and as Rich and Typer do on their own).
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, sys.stdout.fileno())
-    sys.exit(0)
+    sys.exit(1)
 
 
 _APP_SETTINGS = dict(

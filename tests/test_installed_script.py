@@ -46,7 +46,10 @@ def test_json_from_the_script_matches_the_core():
     assert json.loads(done.stdout)["east_exact_m"] == fall.fall_from_rest(100.0, 45.0).east_exact_m
 
 
-def test_closed_pipe_is_quiet():
-    done = subprocess.run(f"'{ROTFRAME}' plumb --lat=-90:90:0.001 --csv | head -n 2", shell=True,
+@pytest.mark.parametrize("args", [["plumb", "--lat=-90:90:0.001", "--csv"], ["demo"], ["derive", "parabola"]])
+def test_closed_pipe_is_quiet(args):
+    command = " ".join(f"'{a}'" for a in [ROTFRAME, *args])
+    done = subprocess.run(f"{command} | head -n 2; exit ${{PIPESTATUS[0]}}", shell=True, executable="/bin/bash",
                           capture_output=True, text=True, timeout=120)
-    assert len(done.stdout.splitlines()) == 2 and "Error" not in done.stderr and "Traceback" not in done.stderr
+    assert len(done.stdout.splitlines()) == 2 and done.stderr == ""
+    assert done.returncode in (0, 1)  # 1: the reader left early (EPIPE), as Python documents
