@@ -9,6 +9,7 @@ from rotframe.cli.app import app
 
 runner = CliRunner()
 
+DIGITS = {"--digits": "3"}
 BASE = {
     "fall": {"--height": "100", "--lat": "45", "--g": "9.8", "--omega": "7.292115e-5", "--digits": "3"},
     "launch": {"--speed": "100", "--angle": "45", "--azimuth": "90", "--lat": "45", "--g": "9.8",
@@ -39,7 +40,7 @@ values = st.one_of(
 @settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(command=st.sampled_from(sorted(BASE)), data=st.data())
 def test_any_option_value_exits_0_or_2_without_traceback(command, data):
-    options = dict(BASE[command])
+    options = {**BASE[command], **DIGITS}
     option = data.draw(st.sampled_from(sorted(options)))
     options[option] = data.draw(values)
     fmt = data.draw(st.sampled_from(["--json", "--csv", "--plain", None]))
@@ -68,3 +69,35 @@ def test_any_potential_exits_0_or_2_without_traceback(potential, system):
     result = runner.invoke(app, ["derive", system, "--potential", potential, "--json"])
     assert result.exit_code in (0, 2), (potential, result.stdout, result.stderr, result.exception)
     assert "Traceback" not in result.stderr
+
+
+cells = st.one_of(st.sampled_from(INTERESTING), st.text(alphabet=st.characters(blacklist_categories=("Cs",)), max_size=8))
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(command=st.sampled_from(["fall", "launch", "range", "foucault", "plumb", "forces"]), data=st.data())
+def test_any_input_file_exits_0_1_or_2_without_traceback(command, data, tmp_path_factory):
+    """Random --input files: good rows computed, bad rows reported (1), bad files refused (2)."""
+    columns = data.draw(st.lists(st.sampled_from(sorted({k.lstrip("-") for k in BASE[command]} | {"bogus"})),
+                                 min_size=1, max_size=4, unique=True))
+    rows = data.draw(st.lists(st.lists(cells, min_size=len(columns), max_size=len(columns)), max_size=5))
+    as_json = data.draw(st.booleans())
+    if as_json:
+        import json
+
+        text = "\n".join(json.dumps(dict(zip(columns, row))) for row in rows)
+    else:
+        import csv
+        import io
+
+        buffer = io.StringIO()
+        csv.writer(buffer).writerows([columns, *rows])
+        text = buffer.getvalue()
+    path = tmp_path_factory.mktemp("batch") / ("in.jsonl" if as_json else "in.csv")
+    path.write_text(text, encoding="utf-8")
+    base = [x for k, v in BASE[command].items() if k.lstrip("-") not in columns for x in (k, v)]
+    result = runner.invoke(app, [command.split("-")[0], *base, "--input", str(path), "--json"])
+    assert result.exit_code in (0, 1, 2), (text, result.stdout, result.stderr, result.exception)
+    assert "Traceback" not in result.stderr and "internal error" not in result.stderr
+    if result.exit_code == 2:
+        assert result.stdout == "" and len(result.stderr.strip().splitlines()) == 1

@@ -44,3 +44,8 @@ def test_zsh_and_fish_answer_too():
            "_TYPER_COMPLETE_FISH_ACTION": "get-args"}
     fish = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=60).stdout
     assert fish.startswith("plumb")
+
+
+def test_derive_systems_complete():
+    assert complete_bash("rotframe derive ") == ["rotating", "meridian", "parabola", "fall", "launch"]
+    assert complete_bash("rotframe derive pa") == ["parabola"]
