@@ -301,6 +301,14 @@ def _sweep_table(report: Report, digits: int):
 MAX_TABLE_ROWS = 10_000
 
 
+def _same_everywhere(report: Report, key: str) -> bool:
+    column = report.columns[key]
+    if not hasattr(column, "__len__") or isinstance(column, str):
+        return True
+    first = column[0]
+    return all(value == first for value in column) if isinstance(column, list) else bool((column == first).all())
+
+
 def write_table(report: Report, out, digits: int) -> None:
     from rich.text import Text
 
@@ -313,7 +321,9 @@ def write_table(report: Report, out, digits: int) -> None:
     if report.count == 1 and not report.swept:
         tables = [_inputs_table(report, digits)] + ([_results_table(report, digits)] if report.rows else [])
     else:
-        fixed = [key for _label, key, _fmt in report.inputs if key not in report.swept]
+        # Inputs above the table: those the same in every case and not a column of it.
+        in_table = {key for _h, key, _f in report.sweep_columns}
+        fixed = [key for _label, key, _fmt in report.inputs if key not in in_table and _same_everywhere(report, key)]
         tables = ([_inputs_table(report, digits, keys=fixed)] if fixed else []) + [_sweep_table(report, digits)]
     tables += [_extra_table(header, rows) for header, rows in report.extra_tables]
     for table in tables:
