@@ -185,3 +185,26 @@ class TestSymmetriesAndLimits:
         a, b = launch.launch(300.0, 30.0, 45.0, 30.0), launch.launch(300.0, 30.0, 45.0, 390.0)
         assert b.right_exact_m == pytest.approx(a.right_exact_m, rel=1e-12)
         assert b.east_exact_m == pytest.approx(a.east_exact_m, rel=1e-12)
+
+
+def test_first_and_second_order_paths_along_the_way():
+    """The paths the pictures draw: first order (any launch) and the mex63 south path of a drop,
+    against the integrated path at several times, converging at their orders."""
+    from rotframe.core import uniform
+
+    times = np.linspace(0.2, 0.95, 4)
+    errors_launch, errors_south = [], []
+    v0 = launch_velocity(400.0, 35.0, 60.0)
+    for w in OMEGAS[-4:]:
+        ref = reference.integrate([0, 0, 0], v0, -40.0, 9.81, w)
+        t = times * ref.time
+        d = ref.solution.sol(t)[:3]  # exact minus flat parabola
+        first = uniform.first_order_path(t, (0.0, 0.0, 0.0), tuple(v0), -40.0, 9.81, w)
+        flat = np.array(v0)[:, None] * t + np.array([0, 0, -0.5 * 9.81])[:, None] * t**2
+        errors_launch.append(np.max(np.abs((np.array(first) - flat - d) / np.abs(d).max(axis=1, keepdims=True))))
+        drop = reference.integrate([0, 0, 300.0], [0, 0, 0], 50.0, 9.81, w)
+        t = times * drop.time
+        south = fall.second_order_south_path(t, 300.0, 50.0, 9.81, w)
+        errors_south.append(np.max(np.abs(south / drop.solution.sol(t)[0] - 1)))
+    assert measured_order(OMEGAS[-4:], errors_launch) == pytest.approx(1.0, abs=0.1)
+    assert measured_order(OMEGAS[-4:], errors_south) == pytest.approx(2.0, abs=0.1)
