@@ -19,9 +19,11 @@ R(−θ) = 1 − sin θ K + (1 − cos θ) K² is the rotation by −θ about n�
 
 Everything beyond the flat-Earth parabola r₀ + v₀t − ½gẑt² is written as
 terms that are each small with θ, so a deflection of 10⁻¹⁵ m next to a drop of
-1 mm keeps its full relative precision. Landing (z = 0 on the way down) and
-apex (v_z = 0) times are found by safeguarded Newton iteration on the shift
-from the flat-Earth time, to machine precision.
+1 mm keeps its full relative precision. The landing time (z = 0 on the way
+down) is found as its shift from the flat-Earth time: for a small rotation by
+Newton's method from the second-order series value, stopped by an a-priori
+error bound; otherwise (and for the apex, v_z = 0) by a bracketed,
+safeguarded Newton iteration. Both end at machine precision.
 """
 
 from __future__ import annotations
@@ -273,7 +275,7 @@ class Landing(Result):
 
 
 def _newton_small_rotation(xp, f_and_slope, curvature, start, max_iter=8):
-    """Plain Newton from the flat-Earth guess, for a small rotation (|θ| < 0.1).
+    """Plain Newton from a series guess (see _second_order_shift), for a small rotation (|θ| < 0.1).
 
     There it converges quadratically, and the next error is bounded by
     ``curvature`` × step² (curvature ≥ |f''|/2|f'|), so the loop can stop as
