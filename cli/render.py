@@ -230,16 +230,18 @@ def given_vector(symbol: str) -> Callable:
 
 
 def _inputs_table(report: Report, digits: int, keys=None):
-    from rich import box
-    from rich.table import Table
+    """The inputs and constants as aligned "label   value" lines (a Text: cheaper
+    for Rich to lay out than a Table, which a one-liner's start-up notices)."""
+    from rich.text import Text
 
-    table = Table(show_header=False, box=box.SIMPLE_HEAD, padding=(0, 1), pad_edge=False, show_edge=False)
-    table.add_column(style="bold")
-    table.add_column()
-    for label, key, fmt in report.inputs:
-        if keys is None or key in keys:
-            table.add_row(label, fmt(report.value(key, 0), digits))
-    return table
+    rows = [(label, fmt(report.value(key, 0), digits)) for label, key, fmt in report.inputs
+            if keys is None or key in keys]
+    width = max((len(label) for label, _value in rows), default=0)
+    text = Text()
+    for number, (label, value) in enumerate(rows):
+        text.append(("\n" if number else "") + label.ljust(width), style="bold")
+        text.append("   " + value)
+    return text
 
 
 def _results_table(report: Report, digits: int):
