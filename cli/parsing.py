@@ -19,12 +19,13 @@ MAX_CASES = 2_000_000  # one core call; ~15 float columns of this fit well under
 
 _NUMBER = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
 _BARE_NUMBER = re.compile(rf"^\s*{_NUMBER}\s*$")
+_PLAIN_DECIMAL = re.compile(r"^\s*[+-]?(\d+)(?:\.(\d*))?\s*$")
 # A number followed by a unit expression of names, products, quotients and
 # one-digit powers (m/s^2, km/h, ft, deg/h): bounded work for pint, no
 # arithmetic such as 9**9**9.
 _UNIT_NAME = r"[A-Za-zµμ°Ω_]+"
 _UNIT_EXPR = rf"{_UNIT_NAME}(?:\^?-?\d)?(?:\s*[*/·]\s*{_UNIT_NAME}(?:\^?-?\d)?)*"
-_WITH_UNIT = re.compile(rf"^\s*(?P<number>{_NUMBER})\s*(?P<unit>{_UNIT_EXPR})\s*$")
+_WITH_UNIT = rf"^\s*(?P<number>{_NUMBER})\s*(?P<unit>{_UNIT_EXPR})\s*$"  # compiled on first use (re caches it)
 
 
 class Kind:
@@ -96,7 +97,7 @@ def parse_quantity(text: str, option: str, kind: Kind) -> float:
         return _finite(option, float(text), text)
     if text.strip().lower() in ("nan", "inf", "+inf", "-inf", "infinity"):
         raise InputError(option, f"{text!r} is not a finite number; expected {kind.examples}")
-    match = _WITH_UNIT.match(text)
+    match = re.match(_WITH_UNIT, text)
     if not match:
         raise InputError(option, f"cannot read {text!r}; expected {kind.examples}")
     import decimal
@@ -115,20 +116,25 @@ def parse_quantity(text: str, option: str, kind: Kind) -> float:
 
 
 # Latitude grammar: [sign] [N|S] degrees [mark] [minutes [mark] [seconds [mark]]] [N|S].
-_LATITUDE = re.compile(
+_LATITUDE = (
     r"""^\s*(?P<sign>[+-])?\s*(?P<h1>[NnSs](?![a-z]))?\s*
     (?P<deg>\d+(?:\.\d+)?)\s*(?:°|º|deg|d)?\s*
     (?:(?P<min>\d+(?:\.\d+)?)\s*(?:'|′|m)?\s*
        (?:(?P<sec>\d+(?:\.\d+)?)\s*(?:"|″|''|s)?\s*)?)?
-    (?P<h2>[NnSs])?\s*$""",
-    re.VERBOSE,
+    (?P<h2>[NnSs])?\s*$"""
 )
 LATITUDE_FORMATS = "a latitude from 90S to 90N, e.g. 45, -33.87, 45N, 33.87S, N45, 48°51'24\"N, 48d51m24sN, '48 51 24 N'"
 
 
 def parse_latitude(text: str, option: str = "--lat") -> float:
     """Latitude in degrees, north positive, from any of the contract's formats."""
-    match = _LATITUDE.match(text)
+    plain = _PLAIN_DECIMAL.match(text)  # "45", "-33.87": no need for the full grammar
+    if plain:
+        value = float(text)
+        if abs(value) > 90:
+            raise InputError(option, f"{text!r} is beyond the pole; expected {LATITUDE_FORMATS}")
+        return value
+    match = re.match(_LATITUDE, text, re.VERBOSE)
     if not match:
         raise InputError(option, f"cannot read {text!r} as {LATITUDE_FORMATS}")
     sign, h1, h2 = match["sign"], match["h1"], match["h2"]
@@ -200,9 +206,6 @@ def parse_sweep(text: str, option: str, parse_one):
             values[-1] = stop
         return values
     return parse_one(text, option)
-
-
-_PLAIN_DECIMAL = re.compile(r"^\s*[+-]?(\d+)(?:\.(\d*))?\s*$")
 
 
 def _grid(parts, start: float, step: float, count: int) -> list:
