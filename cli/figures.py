@@ -65,14 +65,14 @@ def vertical_figure(report) -> Figure:
 def launch_figure(report) -> Figure:
     import numpy as np
 
-    from rotframe.core import uniform
+    from rotframe.core import frame, launch, uniform
+    from rotframe.core._backend import ScalarMath
 
     v = report.record(0)
     speed, elevation, azimuth = v["speed_m_s"], v["angle_deg"], v["azimuth_deg"]
     lat, g, w = v["latitude_deg"], v["g_m_s2"], v["omega_rad_s"]
-    el, az = math.radians(elevation), math.radians(azimuth)
-    track, right = (-math.cos(az), math.sin(az)), (math.sin(az), math.cos(az))
-    v0 = (speed * math.cos(el) * track[0], speed * math.cos(el) * track[1], speed * math.sin(el))
+    track, right = frame.azimuth_unit(ScalarMath, azimuth), frame.right_unit(ScalarMath, azimuth)
+    v0 = launch.launch_velocity(ScalarMath, speed, elevation, azimuth)
     t_exact = v.get("flight_time_exact_s") or report.value("flight_time_s", 0)
     t = np.linspace(0.0, t_exact, PATH_SAMPLES)
     (x, y, z), _vel = uniform.state_at(t, (0.0, 0.0, 0.0), v0, lat, g, w)
@@ -103,15 +103,16 @@ def foucault_figure(report) -> Figure:
     v = report.record(0)
     length, lat, x0, g, w = v["length_m"], v["latitude_deg"], v["amplitude_m"], v["g_m_s2"], v["omega_rad_s"]
     duration, period = v["duration_s"], v["swing_period_s"]
+    rates = foucault.foucault(length, lat, x0, duration, g, w)
+    shifted, omega_z = rates.shifted_frequency_rad_s, rates.precession_rate_rad_s
     # The rosette over at most 40 swings (more fill a disk); the angle over all of it.
     shown = min(duration, 40 * period)
     t_path = np.linspace(0.0, shown, int(max(2_000, 60 * shown / period)))
     south, east = foucault.path_exact(t_path, length, lat, x0, g, w)
     t = np.linspace(0.0, duration, 500)
     factor, unit = length_scale([x0])
-    shifted = math.sqrt((2 * math.pi / period) ** 2 + (w * math.sin(math.radians(lat))) ** 2)
-    turns = np.arange(0, int(duration * shifted / math.pi) + 1)[:: max(1, int(duration * shifted / math.pi) // 400)]
-    t_turn = turns * math.pi / shifted
+    half_swings = int(duration * shifted / math.pi)
+    t_turn = np.arange(0, half_swings + 1)[:: max(1, half_swings // 400)] * math.pi / shifted  # ≤ ~400 points
     tx, ty = foucault.path_exact(t_turn, length, lat, x0, g, w)
     measured = np.degrees(np.unwrap(2 * np.arctan2(-ty, tx)) / 2)  # clockwise from south, seen from above
     sense = v["sense"]
@@ -119,7 +120,7 @@ def foucault_figure(report) -> Figure:
         Panel(f"Bob seen from above, {shown / period:.0f} swings (precession {sense})", f"east ({unit})",
               f"north ({unit})", [Series(scaled(east, factor), scaled(-south, factor), "exact path")], equal=True),
         Panel("Turn of the swing plane (clockwise +)", "time (h)", "swing-plane angle (°)",
-              [Series(t / 3600, np.degrees(w * math.sin(math.radians(lat)) * t), "ω sin λ · t"),
+              [Series(t / 3600, np.degrees(omega_z * t), "ω sin λ · t"),
                Series(t_turn / 3600, measured, "exact path, at the turning points", kind="points")]),
     ])
 

@@ -12,6 +12,9 @@ import math
 
 _SCALAR_TYPES = (float, int)
 
+#: Machine epsilon of float64 (2⁻⁵²).
+EPS = 2.220446049250313e-16
+
 
 class ScalarMath:
     """The subset of the NumPy API the core uses, for Python floats."""
@@ -81,8 +84,6 @@ class Result:
         return f"{type(self).__name__}({inner})"
 
 
-
-
 def namespace(*values):
     """Return :class:`ScalarMath` when every value is a plain number, else NumPy."""
     if all(type(v) in _SCALAR_TYPES for v in values):
@@ -143,8 +144,6 @@ def require_latitude(xp, lat_deg) -> None:
 def require_positive(xp, name: str, value) -> None:
     require(xp, name, value, value > 0, "a finite number > 0")
     require_finite(xp, name, value)
-
-
 
 
 def sincos_deg(xp, angle_deg):

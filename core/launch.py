@@ -17,9 +17,8 @@ launch point and passes (2/3) of that at the top.
 
 from __future__ import annotations
 
-
 from . import uniform
-from ._backend import Result, inputs, require, require_finite, require_latitude, require_positive, sincos_deg
+from ._backend import EPS, Result, inputs, require, require_finite, require_latitude, require_positive, sincos_deg
 from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
 from .frame import azimuth_unit, dot, latitude_sincos, right_unit
 
@@ -47,7 +46,16 @@ def _sum_or_zero(xp, *terms):
     """
     total = sum(terms)
     size = sum(abs(t) for t in terms)
-    return xp.where(abs(total) <= 8 * 2.220446049250313e-16 * size, 0.0 * total, total)
+    return xp.where(abs(total) <= 8 * EPS * size, 0.0 * total, total)
+
+
+def launch_velocity(xp, speed, angle_deg, azimuth_deg):
+    """(south, east, up) components of a launch at ``speed`` and elevation
+    ``angle_deg`` toward ``azimuth_deg``: v (cos α (−cos A, sin A), sin α)."""
+    sin_el, cos_el = sincos_deg(xp, angle_deg)
+    track = azimuth_unit(xp, azimuth_deg)
+    v_h = speed * cos_el
+    return v_h * track[0], v_h * track[1], speed * sin_el
 
 
 def _check_common(xp, lat, g, w):
@@ -72,10 +80,9 @@ def launch(
     require_finite(xp, "azimuth_deg", azimuth)
     _check_common(xp, lat, g, w)
     s, c = latitude_sincos(xp, lat)
-    sin_el, cos_el = sincos_deg(xp, alpha)
     track, right = azimuth_unit(xp, azimuth), right_unit(xp, azimuth)
-    v_h = v * cos_el
-    v_s, v_e, v_u = v_h * track[0], v_h * track[1], v * sin_el
+    v_s, v_e, v_u = launch_velocity(xp, v, alpha, azimuth)
+    v_h = v_s * track[0] + v_e * track[1]  # the horizontal speed, along the track
     t0 = 2 * v_u / g
     wt2 = w * t0 * t0
     dx = wt2 * _sum_or_zero(xp, s * v_e, c * v_s * v_e / v_u)

@@ -30,11 +30,10 @@ from __future__ import annotations
 
 from functools import cached_property
 
-from ._backend import Result, ScalarMath, inputs, require, require_finite, require_latitude
+from ._backend import EPS, Result, ScalarMath, inputs, require, require_finite, require_latitude
 from .constants import EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
-from .frame import axis_cross, axis_cross2, is_zero, latitude_sincos, plus, times
+from .frame import axis_cross, axis_cross2, latitude_sincos, plus, times
 
-_EPS = 2.220446049250313e-16
 
 # Taylor coefficients in u = θ² of sin θ/θ, (1 − cos θ)/θ², A(θ)/θ and B(θ)/θ²:
 # twelve terms make each exact to rounding for |θ| < 1.
@@ -66,7 +65,7 @@ def _terms_needed(largest: float):
     if not largest < 1.0:
         return None
     for n in range(1, 12):
-        if all(abs(series[n] / series[0]) * largest ** (2 * n) < 0.5 * _EPS for series in _SERIES):
+        if all(abs(series[n] / series[0]) * largest ** (2 * n) < 0.5 * EPS for series in _SERIES):
             return n
     return 12
 
@@ -287,7 +286,7 @@ def _newton_small_rotation(xp, f_and_slope, curvature, start, max_iter=8):
         f, slope = f_and_slope(x)
         step = f / slope
         x = x - step
-        if xp.all(curvature * (step * step) <= _EPS * abs(x)):
+        if xp.all(curvature * (step * step) <= EPS * abs(x)):
             return x, True
     return x, False
 
@@ -310,7 +309,7 @@ def _safeguarded_newton(xp, f_and_slope, lo, hi, start, scale, max_iter=80):
         inside = ok_slope & (newton > lo) & (newton < hi)
         new = xp.where(root_hit, x, xp.where(inside, newton, 0.5 * (lo + hi)))
         step = abs(new - x)
-        converged = root_hit | (step <= 4 * _EPS * abs(new)) | (step <= 1e-300 * scale) | (hi - lo <= 4 * _EPS * abs(new))
+        converged = root_hit | (step <= 4 * EPS * abs(new)) | (step <= 1e-300 * scale) | (hi - lo <= 4 * EPS * abs(new))
         x = xp.where(done, x, new)
         done = done | converged
         if xp.all(done):
