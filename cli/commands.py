@@ -7,7 +7,6 @@ app; outputs are :class:`Report` objects for :mod:`rotframe.cli.render`.
 from __future__ import annotations
 
 import contextlib
-import math
 
 from rotframe.core.constants import EARTH_MEAN_RADIUS_M
 
@@ -244,12 +243,11 @@ def foucault_report(length, lat, amplitude, duration, g, omega) -> Report:
     values, count, swept = expand({k: v for k, v in given.items() if v is not None})
     if amplitude is None:
         values["amplitude_m"] = DEFAULT_AMPLITUDE_FRACTION * values["length_m"]
-    if duration is None:
-        values["duration_s"] = _sidereal_day(values["omega_rad_s"])
     with core_errors({**COMMON_OPTIONS, "length_m": "--length", "amplitude_m": "--amplitude",
                       "duration_s": "--duration"}):
         r = foucault.foucault(values["length_m"], values["latitude_deg"], values["amplitude_m"],
-                              values["duration_s"], values["g_m_s2"], values["omega_rad_s"])
+                              values.get("duration_s"), values["g_m_s2"], values["omega_rad_s"])
+    values["duration_s"] = r.duration_s  # one sidereal day where not given
     sense = _SENSE[r.sense] if count == 1 and not swept else [_SENSE[int(s)] for s in r.sense]
     columns = {
         "length_m": values["length_m"], "latitude_deg": values["latitude_deg"],
@@ -297,18 +295,6 @@ def foucault_report(length, lat, amplitude, duration, g, omega) -> Report:
         ],
     )
 
-
-def _sidereal_day(omega):
-    """One sidereal day 2π/|ω| (per case), the default duration."""
-    if isinstance(omega, float):
-        if omega == 0:
-            raise InputError("--duration", "ω = 0 has no sidereal day; give --duration")
-        return 2 * math.pi / abs(omega)
-    import numpy as np
-
-    if np.any(omega == 0):
-        raise InputError("--duration", "ω = 0 has no sidereal day; give --duration")
-    return 2 * np.pi / np.abs(omega)
 
 
 def plumb_report(lat, g, omega, radius) -> Report:

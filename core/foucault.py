@@ -51,9 +51,11 @@ def foucault(
 ) -> FoucaultResult:
     """Swing, precession and turn of the swing plane after ``duration_s``
     (default: one sidereal day, 2π/ω)."""
+    given = 0.0 if duration_s is None else duration_s
+    xp, length, lat, x0, duration, g, w = inputs(length_m, lat_deg, amplitude_m, given, g_m_s2, omega_rad_s)
     if duration_s is None:
-        duration_s = 2 * math.pi / abs(omega_rad_s) if omega_rad_s else 0.0
-    xp, length, lat, x0, duration, g, w = inputs(length_m, lat_deg, amplitude_m, duration_s, g_m_s2, omega_rad_s)
+        require(xp, "duration_s", w, w != 0, "given when omega_rad_s is 0 (there is no sidereal day)")
+        duration = 2 * math.pi / abs(w)
     require_positive(xp, "length_m", length)
     require_latitude(xp, lat)
     require_positive(xp, "amplitude_m", x0)

@@ -45,6 +45,13 @@ class TestFoucault:
         expected = result.precession_rate_rad_s * t_turn * 180 / math.pi
         assert (angle_clockwise - expected + 90) % 180 - 90 == pytest.approx(0, abs=1e-6)
 
+    def test_default_duration_is_one_sidereal_day_per_case(self):
+        w = np.array([7.292115e-5, 1e-3, -2e-3])
+        result = foucault.foucault(10.0, 45.0, omega_rad_s=w)
+        assert np.allclose(result.duration_s, 2 * np.pi / np.abs(w), rtol=1e-15)
+        with pytest.raises(ValueError, match="duration_s"):
+            foucault.foucault(10.0, 45.0, omega_rad_s=np.array([1e-4, 0.0]))
+
     def test_sense_and_period(self):
         north, south, eq = (foucault.foucault(67.0, lat) for lat in (48.85, -33.9, 0.0))
         assert north.sense == 1 and south.sense == -1 and eq.sense == 0
