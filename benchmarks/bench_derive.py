@@ -4,7 +4,7 @@
     python benchmarks/bench_derive.py fall launch  # some of them
     BENCH_RUNS=9 python benchmarks/bench_derive.py
 
-Each run is a fresh process (``python -c 'from rotframe.cli.app import main; main()'
+Each run is a fresh process (``python -c 'from rotframe.cli.entry import main; main()'
 derive SYSTEM``, output to /dev/null), so imports, SymPy's caches and the
 derivation all count. The systems take turns (fall, launch, …, fall, launch, …)
 so a busy moment of the machine slows them alike; each line is the median of
@@ -22,7 +22,7 @@ import time
 LIMIT_S = 2.0
 RUNS = int(os.environ.get("BENCH_RUNS", "5"))
 SYSTEMS = ("rotating", "meridian", "parabola", "fall", "launch")
-COMMAND = [sys.executable, "-c", "from rotframe.cli.app import main; main()", "derive"]
+COMMAND = [sys.executable, "-c", "from rotframe.cli.entry import main; main()", "derive"]
 
 
 def once(system: str, extra=()) -> float:

@@ -31,7 +31,7 @@ def _command() -> list:
     script = os.path.join(os.path.dirname(sys.executable), "rotframe")
     if os.path.exists(script):
         return [script]  # the console script users run
-    return [sys.executable, "-c", "from rotframe.cli.app import main; main()"]
+    return [sys.executable, "-c", "from rotframe.cli.entry import main; main()"]
 
 
 def _wall(cmd, cwd) -> float:

@@ -21,7 +21,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PYTHON = sys.executable
-ROTFRAME = [PYTHON, "-c", "from rotframe.cli.app import main; main()"]
+ROTFRAME = [PYTHON, "-c", "from rotframe.cli.entry import main; main()"]
 MINIMAL = [PYTHON, os.path.join(HERE, "minimal_app.py")]
 RUNS = int(os.environ.get("BENCH_RUNS", "25"))
 CSV_RUNS = int(os.environ.get("BENCH_CSV_RUNS", "2"))  # alternating runs of the long targets

@@ -1,6 +1,7 @@
 """What keeps a one-liner fast and any terminal working, in one place.
 
-- Commands are built on first use (:func:`build`): a ``rotframe fall …`` call
+- A plain numeric one-liner does not reach Typer at all (:mod:`rotframe.cli.entry`).
+- Otherwise commands are built on first use (:func:`build`): a ``rotframe fall …`` call
   imports and builds only ``fall``. Measured on a non-editable install: building
   one command takes 0.2–4 ms (declaration import, Typer's signature to Click
   parameters), all nine 11.7 ms, against a whole one-liner of about 70 ms.

@@ -15,8 +15,6 @@ one-liner builds only its own; the tests and the console script run the same
 
 from __future__ import annotations
 
-import errno
-import os
 import sys
 from typing import Annotated
 
@@ -27,6 +25,7 @@ from rotframe.registry import NAMES as NUMERIC, ORDER
 from rotframe.errors import INTERNAL_EXIT, USAGE_EXIT, InputError
 
 from . import _startup
+from .exits import command_name, fail, guarded
 
 HELP = ("Dynamics on the rotating Earth: Coriolis deflection of falling and thrown bodies, projectiles, the Foucault "
         "pendulum, the plumb line and fictitious forces. Local frame: x south, y east, z up.")
@@ -61,52 +60,20 @@ class RotframeGroup(TyperGroup):
             finally:
                 sys.stdout = stdout
             sys.exit(USAGE_EXIT)
-        try:
+        def call():
             _check_stray_words(args)
-            rv = super().main(args=args, prog_name=prog_name, complete_var=complete_var, standalone_mode=False,
-                              **extra)
-        except InputError as error:
-            _fail(_command_name(args), str(error))
-        except typer.TyperException as error:  # Click's usage errors (vendored by Typer) derive from it
-            if getattr(error, "exit_code", 1) != USAGE_EXIT:
-                _fail(_command_name(args), error.format_message())
-            _fail(None, _usage_message(error, args), prefix=_command_path(error, prog_name, args))
-        except typer.Abort:
-            sys.stderr.write(f"{prog_name}: aborted\n")
-            sys.exit(INTERNAL_EXIT)
-        except BrokenPipeError:
-            _quiet_broken_pipe()
-        except OSError as error:
-            if error.errno not in _WRITE_ERRORS:
-                _internal_error(error, prog_name, debug)
-            _write_failed(error, prog_name)
-        except Exception as error:  # an internal failure, not the user's
-            _internal_error(error, prog_name, debug)
-        try:
-            sys.stdout.flush()
-        except BrokenPipeError:
-            _quiet_broken_pipe()
-        except OSError as error:
-            _write_failed(error, prog_name)
-        sys.exit(rv if isinstance(rv, int) else 0)
+            try:
+                return super(RotframeGroup, self).main(args=args, prog_name=prog_name, complete_var=complete_var,
+                                                       standalone_mode=False, **extra)
+            except typer.TyperException as error:  # Click's usage errors (vendored by Typer) derive from it
+                if getattr(error, "exit_code", 1) != USAGE_EXIT:
+                    fail(command_name(args), error.format_message())
+                fail(None, _usage_message(error, args), prefix=_command_path(error, prog_name, args))
+            except typer.Abort:
+                sys.stderr.write(f"{prog_name}: aborted\n")
+                sys.exit(INTERNAL_EXIT)
 
-
-def _internal_error(error: Exception, prog_name: str, debug: bool):
-    """An internal failure, not the user's: one line, or the traceback with --debug."""
-    if debug:
-        raise error
-    sys.stderr.write(f"{prog_name}: internal error: {type(error).__name__}: {error} "
-                     "(run again with --debug for the traceback)\n")
-    sys.exit(INTERNAL_EXIT)
-
-
-_WRITE_ERRORS = {getattr(errno, name) for name in ("ENOSPC", "EDQUOT", "EFBIG", "EIO") if hasattr(errno, name)}
-
-
-def _write_failed(error: OSError, prog_name: str):
-    """The output could not be written (a full disk, /dev/full): say so, exit 1."""
-    sys.stderr.write(f"{prog_name}: error: cannot write the output: {error.strerror or error}\n")
-    _quiet_broken_pipe()
+        guarded(call, args, prog_name, debug)
 
 
 def _command_path(error, prog_name: str, args) -> str:
@@ -114,7 +81,7 @@ def _command_path(error, prog_name: str, args) -> str:
     value, the group's context)."""
     ctx = getattr(error, "ctx", None)
     path = ctx.command_path if ctx is not None else prog_name
-    name = _command_name(args)
+    name = command_name(args)
     if path == prog_name and name in ORDER:
         return f"{prog_name} {name}"
     return path
@@ -124,7 +91,7 @@ def _usage_message(error, args) -> str:
     """Click's message, with one suggestion for an unknown option or command (not a list)."""
     import difflib
 
-    command = _command_name(args)
+    command = command_name(args)
     if command is not None and command not in ORDER and error.format_message().startswith("No such command"):
         near = difflib.get_close_matches(command, ORDER, n=1, cutoff=0.6)
         return (f"no such command {command!r}" + (f"; did you mean {near[0]!r}?" if near else "")
@@ -140,47 +107,10 @@ def _usage_message(error, args) -> str:
     return error.format_message()
 
 
-def _command_name(args) -> str | None:
-    for arg in args:
-        if not arg.startswith("-"):
-            return arg
-    return None
-
-
-def _fail(command, message, prefix=None):
-    head = prefix or ("rotframe " + command if command else "rotframe")
-    from .render import for_stream
-
-    sys.stderr.write(for_stream(f"{head}: error: {' '.join(map(_cut, str(message).split()))}\n", sys.stderr))
-    sys.exit(USAGE_EXIT)
-
-
-MAX_WORD = 100  # characters of one word of a message: a pasted 10⁵-character value is quoted cut
-
-
-def _cut(word: str) -> str:
-    """A word of an error message, cut when it is a long value echoed back (a command name,
-    --digits' text): its start, and how long it was."""
-    if len(word) <= MAX_WORD:
-        return word
-    return f"{word[:60]}... ({len(word)} characters)"
-
-
-def _quiet_broken_pipe():
-    # The reader went away (`rotframe … | head`): stop quietly, with status 1 as
-    # Python documents for EPIPE (and as Rich and Typer do on their own).
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-    except (OSError, ValueError):
-        pass
-    sys.exit(INTERNAL_EXIT)
-
-
 def _check_stray_words(args) -> None:
     """``--height 100 ft``: a word after an option's value is almost always a unit
     that lost its quotes; say so instead of Click's "unexpected extra argument"."""
-    name = _command_name(args)
+    name = command_name(args)
     if name not in NUMERIC:
         return
     from rotframe import commands

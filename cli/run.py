@@ -16,6 +16,18 @@ from rotframe.errors import InputError
 from rotframe.limits import MAX_PICTURE_CASES, MAX_TABLE_CASES, MAX_TABLE_ROWS
 
 
+def texts_of(declaration, given: dict) -> dict:
+    """What :func:`run_numeric` reads: every option of the declaration by name, its text
+    or None, an on/off option "yes" or None (``given``: the texts and on/off values typed)."""
+    from rotframe.declare import FLAG
+
+    texts = {}
+    for option in declaration.options:
+        value = given.get(option.name)
+        texts[option.name] = ("yes" if value else None) if option.kind is FLAG else value
+    return texts
+
+
 def run_numeric(declaration, texts: dict, output) -> int:
     if output.input_file is not None:
         from .batch import reports

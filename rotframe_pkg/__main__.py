@@ -1,6 +1,6 @@
 """``python -m rotframe``: the command line."""
 
-from rotframe.cli.app import main
+from rotframe.cli.entry import main
 
 if __name__ == "__main__":
     main()

@@ -32,7 +32,7 @@ cat > "$venv/bin/rotframe" <<SHIM
 #!$venv/bin/python
 import sys
 sys.path.insert(0, "$stage/mutants")
-from rotframe.cli.app import main
+from rotframe.cli.entry import main
 sys.exit(main())
 SHIM
 chmod +x "$venv/bin/rotframe"

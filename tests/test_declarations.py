@@ -193,10 +193,13 @@ def test_the_console_script_runs_the_app_the_tests_drive(monkeypatch):
     from importlib.metadata import entry_points
 
     [script] = [e for e in entry_points(group="console_scripts") if e.name == "rotframe"]
-    assert script.value == "rotframe.cli.app:main"
+    assert script.value == "rotframe.cli.entry:main"
+    from rotframe.cli import entry
+
     called = []
     monkeypatch.setattr(app_module, "app", lambda: called.append(True))
-    app_module.main()
+    monkeypatch.setattr(sys, "argv", ["rotframe", "fall", "--help"])  # not the fast path's (cli/entry.py)
+    entry.main()
     assert called == [True]
 
 

@@ -12,7 +12,7 @@ HEAVY = ("numpy", "sympy", "scipy", "pint", "matplotlib", "plotext")
 PROBE = """
 import json, sys
 sys.argv = ["rotframe"] + json.loads(sys.argv[1])
-from rotframe.cli.app import main
+from rotframe.cli.entry import main
 try:
     main()
 except SystemExit:
@@ -74,7 +74,7 @@ before = set(sys.modules)  # the probe's own imports (json) are not the program'
 sys.argv = argv
 try:
     if argv[0] == "rotframe":
-        from rotframe.cli.app import main
+        from rotframe.cli.entry import main
         main()
     else:
         runpy.run_path(argv[0], run_name="__main__")
