@@ -10,6 +10,7 @@ import csv
 import io
 import json
 import math
+import sys
 
 import pytest
 from typer.testing import CliRunner
