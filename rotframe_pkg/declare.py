@@ -14,7 +14,8 @@ declaration, :mod:`rotframe.tables` and :mod:`rotframe.cli` show the result.
 from __future__ import annotations
 
 import math
-from typing import Callable, NamedTuple
+from collections import namedtuple
+from collections.abc import Callable
 
 from . import formats
 from .errors import InputError
@@ -25,7 +26,8 @@ class DeclarationError(Exception):
     is built, so importing the command module in the tests finds it)."""
 
 
-class Model(NamedTuple):
+class Model(namedtuple("Model", ["name", "header", "short", "exact", "family", "rank", "long"],
+                       defaults=(False, "", 0, ""))):
     """Which model a number comes from: a table column, a key suffix, a legend entry.
 
     ``exact`` marks an exact solution of a model (what an approximation is
@@ -34,13 +36,8 @@ class Model(NamedTuple):
     complete exact model present is the reference of the "vs" column.
     """
 
-    name: str
-    header: str
-    short: str
-    exact: bool = False
-    family: str = ""
-    rank: int = 0
-    long: str = ""  # in a sentence: "the exact solution of the uniform-g model"
+    __slots__ = ()  # fields: name, header, short, exact (False), family (""), rank (0), long ("": in a sentence,
+    # "the exact solution of the uniform-g model"); a plain named tuple: importing typing costs a one-liner 3-10 ms
 
 
 # The vocabulary every command shares (design: first, second, exact, sphere).

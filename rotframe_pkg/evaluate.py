@@ -12,7 +12,7 @@ and calls :func:`compute_group` on blocks of rows.
 from __future__ import annotations
 
 import math
-from typing import Any, NamedTuple
+from collections import namedtuple
 
 from .declare import Command, Input, Variant, Vector, input_keys
 from .errors import InputError
@@ -31,7 +31,7 @@ class Values:
         self.values, self.given, self.notes = values, given, notes
 
 
-def parse(command: Command, texts: dict[str, Any], python: bool = False) -> Values:
+def parse(command: Command, texts: dict[str, object], python: bool = False) -> Values:
     """Each option's text (or, with ``python``, Python value) parsed and range-checked.
 
     A name missing from ``texts`` (or None) takes the option's default, if it
@@ -181,13 +181,11 @@ class Part:
         return out
 
 
-class RowError(NamedTuple):
+class RowError(namedtuple("RowError", ["row", "column", "message"])):
     """A batch row that was not computed: its row number, the column at fault (None:
     the row as a whole) and the message."""
 
-    row: int
-    column: str | None
-    message: str
+    __slots__ = ()
 
 
 class Report:

@@ -9,7 +9,7 @@ missing (None) or not a number (NaN: no result) shows as "—".
 from __future__ import annotations
 
 import math
-from typing import Callable
+from collections.abc import Callable
 
 Formatter = Callable[[object, int], str]
 
