@@ -37,6 +37,10 @@ README_ROWS = {
     "startup: foucault --json vs minimal Typer line":
         "`foucault --json` start-up (no nonlinear integration) vs the same",
     "completion: TAB vs minimal app's TAB": "TAB completion vs the minimal app's",
+    "airline: fall, a 5 cm lead ball vs vacuum": "air one-liner: `fall` with a 5 cm lead ball vs the same in vacuum (`--json`)",
+    "airline: launch, a G7 rifle shot vs vacuum": "air one-liner: `launch` a G7 rifle shot vs the same in vacuum",
+    "airline: launch --distance, a G7 rifle zeroed vs vacuum":
+        "air one-liner: `launch --distance 1000` a G7 rifle (elevation solved) vs the same in vacuum",
     "csv: 1000000 cases to a file vs numpy.savetxt %.17g":
         "10⁶-case `--csv` sweep to a file (start-up included) vs `numpy.savetxt` of the same shape, `%.17g`",
     "table: 1e5-case sweep as a table vs --csv": "a 10⁵-case sweep as a table vs the same as `--csv`",
@@ -108,6 +112,20 @@ def bench_startup():
     c, b = alternating(ROTFRAME + ["foucault", "--length", "67", "--lat", "48.85", "--json"], MINIMAL + ["line"], env,
                        env)
     report("startup: foucault --json vs minimal Typer line", c / b, 1.25, detail=f"{c*1e3:.0f} ms vs {b*1e3:.0f} ms")
+
+
+def bench_airline():
+    """issue 19: a one-liner with air at most 1.5x the same one-liner in vacuum."""
+    env = {**os.environ, "NO_COLOR": "1"}
+    rifle = ["--drag", "G7", "--bc", "0.243"]
+    for label, vacuum, extra in (
+            ("fall, a 5 cm lead ball", ["fall", "--height", "100", "--lat", "45", "--json"],
+             ["--diameter", "0.05", "--material", "lead"]),
+            ("launch, a G7 rifle shot", ["launch", "--speed", "800", "--angle", "1", "--lat", "45", "--json"], rifle),
+            ("launch --distance, a G7 rifle zeroed", ["launch", "--speed", "800", "--distance", "1000", "--lat", "45",
+                                                      "--json"], rifle)):
+        c, b = alternating(ROTFRAME + vacuum + extra, ROTFRAME + vacuum, env, env, runs=max(RUNS // 2, 5))
+        report(f"airline: {label} vs vacuum", c / b, 1.5, detail=f"{c*1e3:.0f} ms vs {b*1e3:.0f} ms")
 
 
 def bench_completion():
@@ -337,7 +355,7 @@ def bench_derive():
     bench_script("derive")
 
 
-BENCHES = {"startup": bench_startup, "completion": bench_completion, "units": bench_units, "solver": bench_solver,
+BENCHES = {"startup": bench_startup, "airline": bench_airline, "completion": bench_completion, "units": bench_units, "solver": bench_solver,
            "sphere": bench_sphere, "csv": bench_csv, "batch": bench_batch, "derive": bench_derive,
            "pendulum": bench_pendulum, "table": bench_table, "api": bench_api, "air": bench_air}
 
