@@ -2,7 +2,7 @@
 one-liner's fast path alike (exit statuses: :mod:`rotframe.errors`).
 
 Bad input is one line on stderr naming the option, exit status 2; a closed pipe is a
-quiet exit 1; a full disk says so, exit 1; an internal failure is one line (the
+quiet exit 1; Ctrl-C a quiet exit 130; a full disk says so, exit 1; an internal failure is one line (the
 traceback with ``--debug``), exit 1. Imports no Typer.
 """
 
@@ -13,6 +13,8 @@ import os
 import sys
 
 from rotframe.errors import INTERNAL_EXIT, USAGE_EXIT, InputError
+
+INTERRUPTED_EXIT = 130
 
 
 def guarded(call, args, prog_name: str, debug: bool):
@@ -30,6 +32,8 @@ def guarded(call, args, prog_name: str, debug: bool):
         _write_failed(error, prog_name)
     except Exception as error:  # an internal failure, not the user's
         _internal_error(error, prog_name, debug)
+    except KeyboardInterrupt:  # Ctrl-C: 128 + SIGINT, quietly, as Typer ends it in the Typer app
+        sys.exit(INTERRUPTED_EXIT)
     try:
         sys.stdout.flush()
     except BrokenPipeError:

@@ -112,3 +112,20 @@ def test_any_terminal_gets_the_same_from_both(env, monkeypatch):
     for name, value in env.items():
         monkeypatch.setitem(ENV, name, value)
     assert run(FAST, words) == run(TYPER, words)
+
+
+def test_ctrl_c_ends_both_alike():
+    """SIGINT during a long sweep: exit 130 (128 + SIGINT) and no traceback, from either path."""
+    import signal
+
+    words = ["fall", "--height", "1:1e6:1", "--lat", "45", "--csv"]
+    assert entry.plan(words) is not None
+    ends = []
+    for program in (FAST, TYPER):
+        child = subprocess.Popen([sys.executable, "-c", program, *words], stdout=subprocess.PIPE,
+                                 stderr=subprocess.PIPE, env=ENV)
+        assert child.stdout.readline().startswith(b"height_m,")  # the sweep is under way, its header written
+        child.send_signal(signal.SIGINT)
+        _out, err = child.communicate(timeout=120)
+        ends.append((child.returncode, err))
+    assert ends[0] == ends[1] == (130, b"")
