@@ -5,12 +5,13 @@ Each numeric command's options come from its declaration
 (:mod:`rotframe.cli.numeric`).
 Every option arrives as text; :mod:`rotframe.evaluate` reads, checks and
 computes it. Bad input of any kind ends in one line on stderr naming the
-option, exit status 2 (:class:`RotframeGroup`, the one error path); an
-internal failure is exit status 1 (the traceback with ``--debug``).
+option, exit status 2 (:class:`RotframeGroup` and :mod:`rotframe.cli.exits`, the
+one error path); an internal failure is exit status 1 (the traceback with ``--debug``).
 
 Commands are built when first asked for (Click's lazy-group pattern), so a
-one-liner builds only its own; the tests and the console script run the same
-:data:`app`.
+one-liner builds only its own. The console script (:mod:`rotframe.cli.entry`) reads
+a plain numeric one-liner without Typer and runs this :data:`app`, which the tests
+drive, for everything else.
 """
 
 from __future__ import annotations

@@ -12,9 +12,7 @@ import errno
 import os
 import sys
 
-from rotframe.errors import INTERNAL_EXIT, USAGE_EXIT, InputError
-
-INTERRUPTED_EXIT = 130
+from rotframe.errors import INTERNAL_EXIT, INTERRUPTED_EXIT, USAGE_EXIT, InputError
 
 
 def guarded(call, args, prog_name: str, debug: bool):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 USAGE_EXIT = 2
 INTERNAL_EXIT = 1
+INTERRUPTED_EXIT = 130  # Ctrl-C: 128 + SIGINT, as Typer ends it
 
 
 class InputError(ValueError):
