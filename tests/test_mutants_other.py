@@ -10,7 +10,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from rotframe.core import InvalidInput, platform
+from rotframe.core import InvalidInput, foucault, platform
+from rotframe.core.constants import EARTH_ROTATION_RATE_RAD_S as OMEGA_EARTH
+from rotframe.core.constants import STANDARD_GRAVITY_M_S2 as G0
 
 
 def rotating_flight(omega, start, velocity, times, scale):
@@ -119,3 +121,383 @@ def test_station_spin_gives_the_asked_floor_gravity():
     for radius, g in ((100.0, 9.81), (2e3, 3.7), (0.5, 1e-3)):
         spin = platform.station_spin(radius, g)
         assert platform.station(radius, spin, 0.25 * radius).spin_gravity_m_s2 == pytest.approx(g, rel=1e-14)
+
+
+# ── Foucault: the linear paths ──────────────────────────────────────────────
+
+def linear_swing(x0, push, big_omega, omega_z, times):
+    """q̈ + 2iω_z q̇ + Ω²q = 0 integrated (DOP853): released at x₀ (south) with B Ω due east."""
+
+    def rhs(_t, y):
+        x, yy, vx, vy = y
+        return [vx, vy, 2 * omega_z * vy - big_omega**2 * x, -2 * omega_z * vx - big_omega**2 * yy]
+
+    times = np.asarray(times, dtype=float)
+    sol = solve_ivp(rhs, (0.0, float(times[-1])), [x0, 0.0, 0.0, push * big_omega], method="DOP853",
+                    rtol=1e-12, atol=1e-14 * x0, t_eval=times)
+    return sol.y[0], sol.y[1]
+
+
+class TestFoucaultPaths:
+    TIMES = np.linspace(0.0, 40.0, 161)
+
+    @pytest.mark.parametrize("lat, push", [(35.0, 0.03), (-35.0, -0.02), (0.0, 0.01), (90.0, 0.0)])
+    def test_exact_path_with_a_push_is_the_integrated_swing(self, lat, push):
+        length, x0, g, w = 4.0, 0.3, 3.7, 0.02  # a sped-up planet: ω_z/Ω ≈ 0.01
+        omega_z = w * math.sin(math.radians(lat))
+        x, y = foucault.path_exact(self.TIMES, length, lat, x0, g, w, minor_m=push)
+        ref_x, ref_y = linear_swing(x0, push, math.sqrt(g / length), omega_z, self.TIMES)
+        assert np.max(np.hypot(x - ref_x, y - ref_y)) < 1e-9 * x0
+
+    def test_defaults_are_a_one_metre_swing_on_the_earth(self):
+        """Defaults: x₀ = 1 m, standard gravity, the Earth's sidereal rate, no push."""
+        length, lat = 67.0, 48.85
+        big_omega, omega_z = math.sqrt(G0 / length), OMEGA_EARTH * math.sin(math.radians(lat))
+        ref_x, ref_y = linear_swing(1.0, 0.0, big_omega, omega_z, self.TIMES)
+        x, y = foucault.path_exact(self.TIMES, length, lat)
+        assert np.max(np.hypot(x - ref_x, y - ref_y)) < 1e-9
+        ax, ay = foucault.path_approx(self.TIMES, length, lat)
+        swing = np.cos(big_omega * self.TIMES)  # x₀ cos Ωt e^{−iω_z t}, x₀ = 1
+        assert np.allclose(ax, swing * np.cos(omega_z * self.TIMES), rtol=0, atol=1e-14)
+        assert np.allclose(ay, -swing * np.sin(omega_z * self.TIMES), rtol=0, atol=1e-14)
+        d = foucault.path_difference(self.TIMES, length, lat)
+        assert np.allclose(d, np.hypot(ref_x - ax, ref_y - ay), rtol=1e-6, atol=1e-12)
+
+    @pytest.mark.parametrize("lat", [30.0, -60.0])
+    def test_approximate_path_and_difference_pass_every_argument_on(self, lat):
+        length, x0, g, w = 2.0, 0.4, 24.8, 0.05
+        big_omega, omega_z = math.sqrt(g / length), w * math.sin(math.radians(lat))
+        ax, ay = foucault.path_approx(self.TIMES, length, lat, x0, g, w)
+        swing = x0 * np.cos(big_omega * self.TIMES)
+        assert np.allclose(ax, swing * np.cos(omega_z * self.TIMES), rtol=0, atol=1e-14 * x0)
+        assert np.allclose(ay, -swing * np.sin(omega_z * self.TIMES), rtol=0, atol=1e-14 * x0)
+        ref_x, ref_y = linear_swing(x0, 0.0, big_omega, omega_z, self.TIMES)
+        d = foucault.path_difference(self.TIMES, length, lat, x0, g, w)
+        expected = np.hypot(ref_x - ax, ref_y - ay)
+        assert np.all(np.abs(d - expected) <= 1e-9 * x0)
+        assert np.max(d) > 1e-3 * x0  # of order ω_z/Ω x₀: not a difference of rounding
+
+    def test_float_times_give_floats_equal_to_the_array_path(self):
+        args = (3.0, -20.0, 0.2, 9.7, 0.01)
+        arrays = foucault.path_exact(np.array([0.0, 7.5]), *args, minor_m=0.05)
+        x, y = foucault.path_exact(7.5, *args, minor_m=0.05)
+        assert type(x) is float and type(y) is float
+        assert (x, y) == (pytest.approx(arrays[0][1], rel=1e-14, abs=0), pytest.approx(arrays[1][1], rel=1e-14, abs=0))
+        assert foucault.path_exact(0.0, *args, minor_m=0.05) == (0.2, 0.0)
+        d = foucault.path_difference(7.5, *args)
+        assert type(d) is float and d == pytest.approx(foucault.path_difference(np.array([7.5]), *args)[0],
+                                                       rel=1e-14, abs=0)
+
+    def test_on_the_equator_the_swing_stays_in_its_plane(self):
+        x, y = foucault.path_exact(self.TIMES, 9.80665, 0.0, 0.5)
+        assert np.all(y == 0.0) and np.allclose(x, 0.5 * np.cos(self.TIMES), rtol=0, atol=1e-15)
+        assert np.all(foucault.path_difference(self.TIMES, 9.80665, 0.0, 0.5) == 0.0)
+
+    @pytest.mark.parametrize("call, name", [
+        (lambda f: f(1.0, 0.0, 45.0), "length_m"), (lambda f: f(1.0, -2.0, 45.0), "length_m"),
+        (lambda f: f(1.0, math.inf, 45.0), "length_m"), (lambda f: f(1.0, 2.0, 90.5), "lat_deg"),
+        (lambda f: f(1.0, 2.0, -91.0), "lat_deg"), (lambda f: f(1.0, 2.0, 45.0, 1.0, 0.0), "g_m_s2"),
+        (lambda f: f(1.0, 2.0, 45.0, 1.0, math.nan), "g_m_s2")])
+    @pytest.mark.parametrize("function", ["path_exact", "path_approx", "path_difference"])
+    def test_bad_path_arguments_are_named(self, call, name, function):
+        with pytest.raises(InvalidInput) as caught:
+            call(getattr(foucault, function))
+        assert caught.value.parameter == name
+
+    def test_bad_array_argument_is_named_with_its_index(self):
+        with pytest.raises(InvalidInput) as caught:
+            foucault.path_exact(1.0, np.array([2.0, 3.0, -1.0]), 45.0)
+        assert caught.value.parameter == "length_m" and caught.value.index == (2,)
+        with pytest.raises(InvalidInput) as caught:
+            foucault.path_exact(1.0, 2.0, np.array([10.0, 95.0]))
+        assert caught.value.parameter == "lat_deg" and caught.value.index == (1,)
+
+    @pytest.mark.parametrize("push", [math.nan, math.inf])
+    def test_a_push_that_is_not_finite_is_refused(self, push):
+        with pytest.raises(InvalidInput) as caught:
+            foucault.path_exact(1.0, 2.0, 45.0, minor_m=push)
+        assert caught.value.parameter == "minor_m"
+
+
+# ── Foucault: Airy's precession ─────────────────────────────────────────────
+
+
+class TestAiryRate:
+    def test_is_three_eighths_omega_a_b_over_l_squared_against_the_sense(self):
+        for length, a, b, g in ((67.0, 3.0, 0.01, 9.81), (2.0, 0.3, -0.02, 3.7), (10.0, 1.0, 0.0, 9.80665)):
+            rate = foucault.airy_rate(length, a, b, g)
+            assert rate == pytest.approx(-0.375 * math.sqrt(g / length) * a * b / length**2, rel=1e-14, abs=0)
+            assert math.copysign(1.0, rate) == -math.copysign(1.0, b) or b == 0.0
+        assert foucault.airy_rate(67.0, 3.0, 0.01) == foucault.airy_rate(67.0, 3.0, 0.01, G0)
+
+    def test_arrays_equal_scalar_calls(self):
+        a = np.array([0.1, 1.0, 2.5])
+        rates = foucault.airy_rate(5.0, a, 0.05, 9.8)
+        assert [float(r) for r in rates] == [pytest.approx(foucault.airy_rate(5.0, float(v), 0.05, 9.8), rel=1e-15, abs=0)
+                                             for v in a]
+
+    @pytest.mark.parametrize("args, name", [
+        ((0.0, 1.0, 0.1), "length_m"), ((math.inf, 1.0, 0.1), "length_m"), ((5.0, 0.0, 0.1), "major_m"),
+        ((5.0, math.nan, 0.1), "major_m"), ((5.0, 1.0, math.inf), "minor_m"), ((5.0, 1.0, 0.1, -9.8), "g_m_s2"),
+        ((5.0, 1.0, 0.1, math.inf), "g_m_s2")])
+    def test_bad_arguments_are_named(self, args, name):
+        with pytest.raises(InvalidInput) as caught:
+            foucault.airy_rate(*args)
+        assert caught.value.parameter == name
+
+
+# ── Foucault: the real pendulum, every field against mpmath ─────────────────
+
+import mpmath  # noqa: E402
+
+_MP = mpmath.mp.clone() if hasattr(mpmath.mp, "clone") else None
+
+
+def apsis_turn(u0, kappa, duration):
+    """α(t) of dα/dt = u, u² = u₀² + 2κ sin²α, α(0) = 0, integrated (DOP853), sign of u₀."""
+    if u0 == 0.0 or duration == 0.0:
+        return 0.0
+    sign = math.copysign(1.0, u0)
+    sol = solve_ivp(lambda _t, a: [sign * math.sqrt(u0 * u0 + 2.0 * kappa * math.sin(a[0]) ** 2)],
+                    (0.0, duration), [0.0], method="DOP853", rtol=1e-12, atol=1e-14)
+    return float(sol.y[0, -1])
+
+
+def pendulum_reference(length, lat, x0, duration, g, w, push):
+    """The module docstring's formulas, evaluated with mpmath's K(m) and E(m) at 30 digits and
+    the apsis line's turn integrated: a dict of the FoucaultResult fields."""
+    with mpmath.workdps(30):
+        mp = mpmath.mpf
+        s, c = mpmath.sinpi(mp(lat) / 180), mpmath.cospi(mp(lat) / 180)
+        big = mpmath.sqrt(mp(g) / length)
+        wz, wh = mp(w) * s, mp(w) * c
+        ratio = mp(x0) / length
+        theta0 = mpmath.asin(ratio)
+        m = mpmath.sin(theta0 / 2) ** 2
+        k, e = mpmath.ellipk(m), mpmath.ellipe(m)
+        s_ke = 1 - e / k
+        f = (m + s_ke - 2 * m * s_ke) / (4 * m * (1 - m))
+        p = ((1 - 2 * m) * e + m * k) / k
+        tilt = theta0 - mpmath.sin(theta0) * mpmath.cos(theta0)
+        l2 = mp(length) ** 2
+        h_rest, h_push, h_tilt = wz * x0 * x0, x0 * mp(push) * big, wh * l2 * tilt
+        h = h_rest + h_push + h_tilt
+        airy = -f * h / l2
+        kappa = float(mp(2) / 3 * f * f * wh * wh * ratio * ratio)
+        u0, u0_rest = float(-wz + f * h / l2), float(-wz + f * (h_rest + h_tilt) / l2)
+        deg_h = 180 / mpmath.pi * 3600
+        values = dict(
+            swing_frequency_rad_s=big, swing_period_s=2 * mpmath.pi / big,
+            shifted_frequency_rad_s=mpmath.sqrt(big * big + wz * wz), precession_rate_rad_s=wz,
+            precession_rate_deg_h=wz * deg_h, plane_rotation_deg=wz * duration * 180 / mpmath.pi,
+            minor_axis_m=(wz * x0 + push * big) / mpmath.sqrt(big * big + wz * wz), duration_s=mp(duration),
+            perturbation=abs(wz) / big, amplitude_angle_deg=theta0 * 180 / mpmath.pi,
+            swing_period_finite_s=4 * k / big, period_effect=2 * k / mpmath.pi - 1,
+            precession_rate_rest_first_deg_h=wz * (1 - mp(3) / 8 * ratio**2) * deg_h,
+            precession_rate_rest_deg_h=wz * p * deg_h, minor_m=mp(push), ellipse_minor_m=h / (big * x0),
+            airy_rate_deg_h=airy * deg_h, amplitude_effect=p - 1)
+        values = {name: float(v) for name, v in values.items()}
+        values["precession_period_h"] = math.inf if wz == 0 else float(2 * mpmath.pi / abs(wz) / 3600)
+        values["sense"] = float(mpmath.sign(wz))
+        values["airy_sense"] = float(mpmath.sign(airy))
+        values["precession_period_solar_day_h"] = (math.inf if s == 0 or w == 0
+                                                   else float(24 * mp(OMEGA_EARTH) / abs(mp(w)) / abs(s)))
+        turn = apsis_turn(u0, kappa, duration)
+        total = -turn / duration if duration > 0 else -u0
+        total_rest = -apsis_turn(u0_rest, kappa, duration) / duration if duration > 0 else -u0_rest
+        values.update(plane_rotation_total_deg=math.degrees(-turn), precession_rate_total_deg_h=total * float(deg_h),
+                      sense_total=float(np.sign(total)),
+                      precession_period_total_h=math.inf if total == 0 else 2 * math.pi / abs(total) / 3600)
+
+        def relative(change):
+            if wz != 0:
+                return float(change / wz)
+            return math.inf if change > 0 else -math.inf if change < 0 else 0.0
+
+        values.update(ellipse_effect=relative(-f * h_push / l2), horizontal_rotation_effect=relative(-f * h_tilt / l2),
+                      anisotropy_effect=relative(total - (wz + airy)))
+        rest_effect = abs(relative(total_rest - wz))
+        budget = float(f * big * x0 / l2)
+        for name, fraction in (("max_minor_axis_1pct_m", 0.01), ("max_minor_axis_10pct_m", 0.10)):
+            values[name] = max(fraction - rest_effect, 0.0) * float(abs(wz)) / budget
+        return values, float(wz)
+
+
+class TestFoucaultAgainstMpmath:
+    # (length, lat, x0, duration, g, ω, push): the Panthéon; a sped-up southern planet with a
+    # wide swing and a push; the equator with a small swing (x − sin x by its series); the
+    # pole of a planet turning clockwise, a wide swing (x − sin x directly), no duration.
+    CASES = [(67.0, 48.85, 3.35, None, G0, OMEGA_EARTH, None),
+             (10.0, -30.0, 2.0, 3600.0, 9.81, 1e-3, 0.05),
+             (5.0, 0.0, 0.5, 1000.0, 3.7, 2e-4, -0.01),
+             (1.0, 90.0, 0.6, None, 9.8, -5e-4, 0.0),
+             (3.0, 10.0, 0.9, 0.0, 9.8, 3e-3, 0.2)]
+    LOOSE = {"anisotropy_effect", "max_minor_axis_1pct_m", "max_minor_axis_10pct_m"}
+
+    @pytest.mark.parametrize("case", CASES)
+    def test_every_field(self, case):
+        length, lat, x0, duration, g, w, push = case
+        result = foucault.foucault(length, lat, x0, duration, g, w, push)
+        span = 2 * math.pi / abs(w) if duration is None else duration
+        expected, wz = pendulum_reference(length, lat, x0, span, g, w, 0.0 if push is None else push)
+        assert set(expected) == set(result._fields)
+        for name, value in expected.items():
+            got = getattr(result, name)
+            if math.isinf(value) or value == 0.0:
+                assert got == value, name
+            elif name in self.LOOSE:  # small differences of integrated turns
+                scale = 1e-7 * (1.0 if name == "anisotropy_effect" else x0)
+                assert got == pytest.approx(value, rel=1e-5, abs=scale), name
+            elif name.startswith(("precession_rate_total", "plane_rotation_total", "precession_period_total")):
+                assert got == pytest.approx(value, rel=1e-9, abs=0), name
+            else:
+                assert got == pytest.approx(value, rel=1e-12, abs=1e-300), name
+
+    def test_arrays_equal_scalar_calls_field_by_field(self):
+        cases = [c for c in self.CASES if c[3] is not None]  # a common duration per call is not needed
+        columns = [np.array(v, dtype=float) for v in zip(*cases)]
+        arrays = foucault.foucault(*columns)
+        for k, case in enumerate(cases):
+            one = foucault.foucault(*case)
+            for name, value in zip(one._fields, one):
+                assert getattr(arrays, name)[k] == pytest.approx(value, rel=1e-13, abs=1e-300), name
+
+    def test_the_push_limits_keep_the_total_within_their_fraction(self):
+        length, lat, x0 = 67.0, 48.85, 3.35
+        r = foucault.foucault(length, lat, x0)
+        for limit, fraction in ((r.max_minor_axis_1pct_m, 0.01), (r.max_minor_axis_10pct_m, 0.10)):
+            assert 0 < limit < x0
+            changes = [abs(foucault.foucault(length, lat, x0, minor_m=push).precession_rate_total_deg_h
+                           / r.precession_rate_deg_h - 1) for push in (limit, -limit)]
+            # the push that adds to the amplitude's slowing reaches the fraction; the other stays inside
+            assert max(changes) == pytest.approx(fraction, rel=2e-3) and min(changes) < fraction
+        wide = foucault.foucault(10.0, 45.0, 5.0)  # the amplitude alone changes the rate by > 10 %
+        assert wide.max_minor_axis_1pct_m == 0.0 and wide.max_minor_axis_10pct_m == 0.0
+
+
+# ── platform: limits, error fields, accuracy ────────────────────────────────
+
+
+def refused(call, name, value, accepted):
+    """The call raises InvalidInput naming ``name``, with the offending ``value`` and an
+    ``accepted`` text that contains the given words."""
+    with pytest.raises(InvalidInput) as caught:
+        call()
+    error = caught.value
+    assert error.parameter == name
+    if isinstance(value, float) and math.isnan(value):
+        assert math.isnan(error.value)
+    else:
+        assert error.value == value
+    assert accepted in error.accepted
+    return error
+
+
+class TestPlatformLimits:
+    def test_spin_limit_is_inclusive_either_way(self):
+        for spin in (1000.0, -1000.0):
+            assert platform.turntable(spin, 1.0, 1.0).exits == 1.0
+            assert platform.station(100.0, spin, 1.0).omega_rad_s == spin
+        too_fast = math.nextafter(1000.0, math.inf)
+        refused(lambda: platform.turntable(too_fast, 1.0, 1.0), "omega_rad_s", too_fast,
+                "an angular speed of at most 1000 rad/s either way")
+        refused(lambda: platform.station(100.0, -too_fast, 1.0), "omega_rad_s", -too_fast, "at most 1000 rad/s")
+        refused(lambda: platform.turntable(math.nan, 1.0, 1.0), "omega_rad_s", math.nan, "a finite number")
+
+    def test_turntable_radius_and_speed_limits(self):
+        assert platform.turntable(0.0, 1e7, 1.0).exit_time_s == pytest.approx(2e7, rel=1e-15)
+        assert platform.turntable(0.0, 1.0, 1e8).exit_time_s == pytest.approx(2e-8, rel=1e-15)
+        for radius in (math.nextafter(1e7, math.inf), 1e7 + 0.5):
+            refused(lambda: platform.turntable(0.1, radius, 1.0), "radius_m", radius, "a radius of at most 1e7 m")
+        for speed in (math.nextafter(1e8, math.inf), 1e8 + 0.5):
+            refused(lambda: platform.turntable(0.1, 1.0, speed), "speed_m_s", speed, "a speed of at most 1e8 m/s")
+
+    def test_turntable_start_and_direction_errors(self):
+        refused(lambda: platform.turntable(0.1, 1.0, 1.0, 0.5, math.nan), "direction_deg", math.nan, "finite")
+        refused(lambda: platform.turntable(0.1, 1.0, 1.0, math.inf), "from_m", math.inf, "finite")
+        refused(lambda: platform.turntable(0.1, 1.0, 1.0, -0.25), "from_m", -0.25,
+                "a start radius from 0 to the platform's radius")
+        refused(lambda: platform.turntable(0.1, 1.0, 1.0, 1.5), "from_m", 1.5, "from 0 to the platform's radius")
+        outward = "a throw pointing inward (direction between 90 and 270 degrees) from the rim"
+        refused(lambda: platform.turntable(0.1, 2.0, 1.0, 2.0, 30.0), ("from_m", "direction_deg"), (2.0, 30.0), outward)
+        error = refused(lambda: platform.turntable(0.1, 2.0, 1.0, np.array([1.0, 2.0, 2.0]),
+                                                   np.array([180.0, 180.0, 90.0])),
+                        ("from_m", "direction_deg"), (2.0, 90.0), outward)
+        assert error.index == (2,)
+
+    def test_default_throw_is_straight_in_from_the_rim(self):
+        r = platform.turntable(0.0, 2.0, 4.0)
+        assert (r.aim_x_m, r.aim_y_m) == (-2.0, 0.0) and r.aim_time_s == 1.0
+        assert r == platform.turntable(0.0, 2.0, 4.0, 2.0, 180.0)
+
+    def test_exit_time_of_a_throw_outward_near_the_rim_keeps_its_digits(self):
+        """Just inside the rim, thrown outward: the root is (R − a)/v, tiny against a/v; the
+        root formula that subtracts two nearly equal numbers would keep only 7 digits."""
+        for speed in (0.5, 3.0):  # r₀·V below 1 and above
+            a = 1.0 - 1e-9
+            r = platform.turntable(0.0, 1.0, speed, a, 0.0)
+            assert r.exit_time_s == pytest.approx((1.0 - a) / speed, rel=1e-13, abs=0)
+            assert r.aim_time_s == pytest.approx((1.0 - a) / speed, rel=1e-13, abs=0)
+
+    def test_array_turntable_is_floats_equal_to_scalar_calls(self):
+        cases = [(0.5, 2.0, 3.0, 1.0, 30.0), (-2.0, 1.0, 0.5, 0.0, 0.0), (1.0, 3.0, 2.0, 3.0, 200.0)]
+        arrays = platform.turntable(*(np.array(c, dtype=float) for c in zip(*cases)))
+        for name in arrays._fields:
+            assert getattr(arrays, name).dtype == np.float64, name
+        for k, case in enumerate(cases):
+            for name, value in zip(arrays._fields, platform.turntable(*case)):
+                assert getattr(arrays, name)[k] == pytest.approx(value, rel=1e-14, abs=1e-15), name
+
+
+class TestStationFields:
+    @pytest.mark.parametrize("radius, omega, height", [(100.0, 0.3, 20.0), (250.0, 0.2, 150.0)])
+    def test_every_geometric_field_against_the_integrated_fall(self, radius, omega, height):
+        from scipy.integrate import solve_ivp as ivp
+
+        r = radius - height
+
+        def rhs(_t, s):
+            x, y, vx, vy = s
+            return [vx, vy, 2 * omega * vy + omega * omega * x, -2 * omega * vx + omega * omega * y]
+
+        def floor(_t, s):
+            return s[0] ** 2 + s[1] ** 2 - radius**2
+
+        floor.terminal, floor.direction = True, 1
+        sol = ivp(rhs, (0.0, 100.0), [r, 0.0, 0.0, 0.0], method="DOP853", rtol=1e-12, atol=1e-12 * radius,
+                  events=floor)
+        t, (x, y) = sol.t_events[0][0], sol.y_events[0][0][:2]
+        result = platform.station(radius, omega, height)
+        assert result.fall_time_s == pytest.approx(t, rel=1e-9)
+        assert result.release_radius_m == r and result.ground_speed_m_s == pytest.approx(omega * r, rel=1e-15)
+        assert result.turn_deg == pytest.approx(math.degrees(omega * t), rel=1e-9)
+        assert result.landing_angle_deg == pytest.approx(math.degrees(math.atan2(y, x)), rel=1e-8)
+        ground = math.atan2(y, x) + omega * t  # the landing point seen from the ground
+        assert result.ground_angle_deg == pytest.approx(math.degrees(ground), rel=1e-9)
+        assert result.ground_angle_deg == pytest.approx(math.degrees(math.acos(r / radius)), rel=1e-13)
+        assert result.omega_rad_s == omega and result.perturbation == height / radius
+        assert platform.station(radius, -omega, height).omega_rad_s == -omega
+
+    @pytest.mark.parametrize("radius, height", [(1.0, 1e-6), (1e3, 1e-4), (1.0, 0.004962809790010864), (1.0, 0.2)])
+    def test_spinward_arc_against_mpmath(self, radius, height):
+        """R (arctan q − q): the series below q = 0.1 (arctan q − q cancels there) and the
+        direct form from q = 0.1 on; 1.0 − 1/√1.01 rounded is the float height whose q is
+        exactly 0.1 in the code's own arithmetic: the boundary itself."""
+        import mpmath
+
+        r = platform.station(radius, 0.5, height)
+        q_float = math.sqrt(height * (2 * radius - height)) / (radius - height)
+        with mpmath.workdps(40):
+            h, big = mpmath.mpf(height), mpmath.mpf(radius)
+            q = mpmath.sqrt(h * (2 * big - h)) / (big - h)
+            expected = float(big * (mpmath.atan(q) - q))
+        assert r.spinward_m == pytest.approx(expected, rel=1e-13, abs=0)
+        if height == 0.004962809790010864:
+            assert q_float == 0.1
+
+    def test_station_errors_name_value_and_accepted(self):
+        refused(lambda: platform.station(100.0, 0.0, 1.0), "omega_rad_s", 0.0, "a nonzero angular speed")
+        assert platform.station(1e8, 1e-4, 1.0).release_radius_m == 1e8 - 1.0
+        for radius in (math.nextafter(1e8, math.inf), 1e8 + 0.5):
+            refused(lambda: platform.station(radius, 1e-4, 1.0), "radius_m", radius, "a radius of at most 1e8 m")
+        refused(lambda: platform.station(100.0, 0.3, 100.0), "height_m", 100.0, "a height below the radius")
