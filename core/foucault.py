@@ -144,12 +144,14 @@ class FoucaultResult(namedtuple("FoucaultResult", [
 # -- elliptic integrals and Jacobi's amplitude by the arithmetic–geometric mean -------------
 
 
-def _agm(xp, b0):
+def _agm(xp, b0, c0=None):
     """AGM(1, b₀) for 0 < b₀ ≤ 1, and the lists a_n, c_n of its steps
-    (c₀ = √(1 − b₀²), c_{n+1} = c_n²/(4a_{n+1}): no cancellation)."""
+    (c₀ = √(1 − b₀²), c_{n+1} = c_n²/(4a_{n+1}): no cancellation). ``c0``: √(1 − b₀²)
+    if known more accurately than from b₀ (for b₀ near 1, 1 − b₀ keeps only the digits
+    of b₀'s last place: c₀ = √m from m itself keeps them all)."""
     one = b0 * 0.0 + 1.0
     a, b = one, b0
-    c = xp.sqrt(xp.maximum(0.0, (1.0 - b0) * (1.0 + b0)))
+    c = xp.sqrt(xp.maximum(0.0, (1.0 - b0) * (1.0 + b0))) if c0 is None else c0
     a_list, c_list = [a], [c]
     for _ in range(_AGM_STEPS):
         if not xp.any(c > 1e-17 * a):
@@ -166,7 +168,7 @@ def elliptic_k_e(xp, m, b0=None):
     accurately than from m. 1 − E/K = Σ 2^{n−1} c_n², free of cancellation."""
     if b0 is None:
         b0 = xp.sqrt(1.0 - m)
-    agm, _a, c_list = _agm(xp, b0)
+    agm, _a, c_list = _agm(xp, b0, xp.sqrt(m))
     s = 0.0
     for n, c in enumerate(c_list):
         s = s + 2.0 ** (n - 1) * c * c
@@ -206,7 +208,7 @@ def amplitude_functions(xp, ratio):
     cos0 = xp.sqrt((1.0 - ratio) * (1.0 + ratio))
     theta0 = xp.arctan2(ratio, cos0)
     m = ratio * ratio / (2.0 * (1.0 + cos0))  # sin²(θ₀/2)
-    agm, _a, c_list = _agm(xp, xp.sqrt(0.5 * (1.0 + cos0)))
+    agm, _a, c_list = _agm(xp, xp.sqrt(0.5 * (1.0 + cos0)), xp.sqrt(m))  # b₀ = cos(θ₀/2), c₀ = sin(θ₀/2)
     s = 0.0
     for n, c in enumerate(c_list):
         s = s + 2.0 ** (n - 1) * c * c

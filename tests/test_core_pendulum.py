@@ -124,6 +124,26 @@ class TestFiniteAmplitude:
         assert foucault.jacobi_am(ScalarMath, 1.3, 0.8) == pytest.approx(float(ellipj(1.3, 0.36)[3]), abs=1e-14)
         assert foucault.elliptic_k_e(ScalarMath, 0.36)[0] == pytest.approx(float(ellipk(0.36)), rel=1e-15)
 
+    @pytest.mark.parametrize("ratio", [1e-2, 1e-3, 1e-5, 1e-7])
+    def test_small_amplitude_effects_keep_their_digits(self, ratio):
+        """2K/π − 1, 1 − E/K and 1 − P are of order m = sin²(θ₀/2) ≈ x₀²/(4L²); from the AGM
+        started at b₀ = cos(θ₀/2) alone, c₀ = √(1 − b₀²) kept only the digits of b₀'s last
+        place (relative errors 1e-8 at x₀/L = 1e-4). Reference: mpmath at 40 digits."""
+        import mpmath
+
+        with mpmath.workdps(40):
+            theta0 = mpmath.asin(mpmath.mpf(ratio))
+            m = mpmath.sin(theta0 / 2) ** 2
+            k, e = mpmath.ellipk(m), mpmath.ellipe(m)
+            period, s = float(2 * k / mpmath.pi - 1), float(1 - e / k)
+            one_minus_p = float(1 - ((1 - 2 * m) * e + m * k) / k)
+        _theta, _k, period_effect, _f, p_deficit, _tilt = foucault.amplitude_functions(ScalarMath, ratio)
+        assert period_effect == pytest.approx(period, rel=1e-14, abs=0)
+        assert p_deficit == pytest.approx(one_minus_p, rel=1e-14, abs=0)
+        assert foucault.elliptic_k_e(ScalarMath, float(m))[1] == pytest.approx(s, rel=1e-14, abs=0)
+        r = foucault.foucault(10.0, 45.0, 10.0 * ratio)
+        assert r.amplitude_effect == pytest.approx(-one_minus_p, rel=1e-14, abs=0)
+
     def test_float_calls_do_not_import_numpy(self):
         code = ("import sys; from rotframe.core import foucault; "
                 "r = foucault.foucault(67.0, 48.85, 3.35, minor_m=0.01); "
