@@ -433,11 +433,11 @@ class TestPlatformLimits:
     def test_exit_time_of_a_throw_outward_near_the_rim_keeps_its_digits(self):
         """Just inside the rim, thrown outward: the root is (R − a)/v, tiny against a/v; the
         root formula that subtracts two nearly equal numbers would keep only 7 digits."""
-        for speed in (0.5, 3.0):  # r₀·V below 1 and above
-            a = 1.0 - 1e-9
-            r = platform.turntable(0.0, 1.0, speed, a, 0.0)
-            assert r.exit_time_s == pytest.approx((1.0 - a) / speed, rel=1e-13, abs=0)
-            assert r.aim_time_s == pytest.approx((1.0 - a) / speed, rel=1e-13, abs=0)
+        for radius, speed in ((1.7, 0.37), (2.9, 0.3), (1.3, 3.1)):  # r₀·V below 1 and above
+            a = radius * (1.0 - 1e-9)  # R − a is then exact (Sterbenz)
+            r = platform.turntable(0.0, radius, speed, a, 0.0)
+            assert r.exit_time_s == pytest.approx((radius - a) / speed, rel=1e-13, abs=0)
+            assert r.aim_time_s == pytest.approx((radius - a) / speed, rel=1e-13, abs=0)
 
     def test_array_turntable_is_floats_equal_to_scalar_calls(self):
         cases = [(0.5, 2.0, 3.0, 1.0, 30.0), (-2.0, 1.0, 0.5, 0.0, 0.0), (1.0, 3.0, 2.0, 3.0, 200.0)]
