@@ -179,8 +179,9 @@ def check_site(xp, site_altitude_m, temperature_K, pressure_Pa):
     p_nan = xp.isnan(pressure_Pa)
     t_isa = isa_temperature(xp, xp.where(site_altitude_m > CEILING_M, CEILING_M, site_altitude_m)) if (
         xp is not ScalarMath) else isa_temperature(xp, min(site_altitude_m, CEILING_M))
-    # The coldest point of the profile (the 11-20 km layer) must stay above 0 K.
-    coldest = temperature_K - t_isa + 216.65
+    # The coldest point of the profile (the 11-20 km layer) must stay above 0 K: computed as
+    # Profile computes it (T_ISA(11 km) + offset), so an accepted site never gives log(0) there.
+    coldest = isa_temperature(xp, _BASES[1]) + (temperature_K - t_isa)
     require(xp, "temperature_K", temperature_K, t_nan | ((temperature_K > 0) & (coldest > 0) & (temperature_K < 1e4))
             if xp is not ScalarMath else (t_nan or (0 < temperature_K < 1e4 and coldest > 0)),
             "a temperature above 0 K whose ISA profile stays above 0 K up to 32 km (> T_ISA(site) − 216.65 K)")
@@ -196,7 +197,10 @@ def isa(altitude_m, site_altitude_m=None, temperature_K=math.nan, pressure_Pa=ma
     through those values. Above 32 km: NaN and status ABOVE_CEILING.
     """
     if site_altitude_m is None:
-        site_altitude_m = 0.0 if temperature_K != temperature_K and pressure_Pa != pressure_Pa else altitude_m
+        # The site is the altitude itself when its air is given (arrays: always; where an
+        # element's T and p are NaN that is ISA's air there, the same as from sea level).
+        neither = all(isinstance(v, (int, float)) and math.isnan(v) for v in (temperature_K, pressure_Pa))
+        site_altitude_m = 0.0 if neither else altitude_m
     xp, h, h_s, t_s, p_s = inputs(altitude_m, site_altitude_m, temperature_K, pressure_Pa)
     require_finite(xp, "altitude_m", h)
     require(xp, "altitude_m", h, h >= FLOOR_M, f"at least {FLOOR_M:g} m (ISA's floor)")

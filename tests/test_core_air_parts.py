@@ -8,7 +8,7 @@ import pytest
 from scipy.interpolate import PchipInterpolator
 
 from rotframe.core import air, atmosphere, sphere
-from rotframe.core._backend import InvalidInput
+from rotframe.core._backend import InvalidInput, ScalarMath
 from rotframe.core.constants import LB_PER_IN2_IN_KG_M2
 from rotframe.core.drag import G1_TABLE, G7_TABLE, MATERIALS, morrison_cd, morrison_cd_times_speed
 
@@ -289,3 +289,38 @@ def test_elevation_for_distance_many_at_once(lofted):
     for x, a in zip(dist[:4], ang[:4]):
         alone, _ = air.elevation_for_distance(float(x), 800.0, 30.0, -35.0, body=BULLET, lofted=lofted)
         assert alone == pytest.approx(a, rel=1e-9)
+
+
+def test_isa_without_a_site_takes_arrays_of_site_air():
+    """isa(h, temperature_K=T, pressure_Pa=p) with arrays: the air at each h is the given one
+    (NaN: ISA's), as for plain numbers (it used to stop on an array's ambiguous truth value)."""
+    h = np.array([1500.0, 25000.0, 3000.0])
+    got = atmosphere.isa(h, temperature_K=np.array([300.0, 230.0, np.nan]),
+                         pressure_Pa=np.array([80000.0, np.nan, np.nan]))
+    np.testing.assert_allclose(got.temperature_K, [300.0, 230.0, 288.15 - 0.0065 * 3000.0], rtol=1e-14)
+    assert got.pressure_Pa[0] == pytest.approx(80000.0, rel=1e-14)
+    for k in (1, 2):
+        assert got.pressure_Pa[k] == pytest.approx(atmosphere.isa(float(h[k])).pressure_Pa, rel=1e-14)
+    assert list(got.status) == [atmosphere.INSIDE] * 3
+
+
+@pytest.mark.parametrize("site", [0.0, -3000.0, 5000.0, 26000.0])
+def test_site_temperature_at_the_coldest_limit_is_refused_or_finite(site):
+    """At the limit T_site = T_ISA(site) − 216.65 K (0 K in the 11-20 km layer) and a few rounding
+    steps either side: an InvalidInput, or a finite profile, never log(0) (a math domain error)."""
+    limit = atmosphere.isa_temperature(ScalarMath, site) - 216.65
+    t = limit
+    for _ in range(3):
+        t = math.nextafter(t, -math.inf)
+    for _ in range(7):
+        for args in ((site, site, t), (np.array([site]), np.array([site]), np.array([t]))):
+            try:
+                got = atmosphere.isa(*args)
+            except InvalidInput as err:
+                assert err.parameter == "temperature_K"
+            else:
+                assert np.isfinite(got.pressure_Pa).all() and np.isfinite(got.density_kg_m3).all()
+        t = math.nextafter(t, math.inf)
+    with pytest.raises(InvalidInput):
+        atmosphere.isa(site, site, limit - 1e-9)
+    assert atmosphere.isa(site, site, limit + 1e-9).temperature_K == pytest.approx(limit + 1e-9, rel=1e-12)
