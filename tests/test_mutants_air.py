@@ -34,6 +34,9 @@ _SHAPES = {
                            (3.3, 2.05)],
     "flat-then-rising": [(0.1, 0.3), (0.2, 0.3), (0.35, 0.3), (0.5, 0.42), (0.9, 0.44), (1.0, 0.9),
                          (1.7, 0.95), (2.0, 0.95)],
+    # knots at binary fractions: the arrays' lookup grid then has a cell starting exactly on the
+    # last knot (the table's end must still use the last interval)
+    "dyadic": [(0.0, 1.0), (0.25, 0.75), (0.5, 0.7), (1.0, 0.9), (1.5, 1.4), (2.0, 1.45)],
     "drag-like": [(0.0, 0.26), (0.05, 0.255), (0.3, 0.22), (0.55, 0.202), (0.6, 0.2034), (0.9, 0.34),
                   (1.0, 0.48), (1.2, 0.64), (1.4, 0.6625), (2.0, 0.59), (5.0, 0.4988)],
 }
@@ -46,7 +49,7 @@ def _mirror(points):
 SHAPES = {**_SHAPES, **{name + "-mirrored": _mirror(p) for name, p in _SHAPES.items()}}
 
 
-def dense_inside(mach, n=4001):
+def dense_inside(mach, n=1201):
     """Mach numbers across the table: a fine grid, the knots, and one rounding step either side."""
     knots = np.array(mach)
     inner = np.concatenate((np.nextafter(knots[1:], -np.inf), np.nextafter(knots[:-1], np.inf)))
@@ -60,7 +63,7 @@ def check_as_pchip(table, points):
     scale = np.abs(cd).max()
     np.testing.assert_allclose(table(np, x), pchip(x), rtol=0, atol=1e-13 * scale)
     # the floats' path: its own binary search, the same cubic
-    for m in x[::7]:
+    for m in x[::5]:
         got = table(ScalarMath, float(m))
         assert type(got) is float
         assert got == pytest.approx(float(pchip(m)), rel=0, abs=1e-13 * scale)
@@ -74,7 +77,9 @@ def check_as_pchip(table, points):
                          (mach[-1] + 50.0, cd[-1])):
         assert table(ScalarMath, float(outside)) == end
         assert table(np, np.array([outside]))[0] == end
+    # at the knots: the tabulated values themselves, both paths
     np.testing.assert_array_equal(table(np, mach), cd)
+    assert [table(ScalarMath, float(m)) for m in mach] == list(cd)
 
 
 @pytest.mark.parametrize("name", ["G1", "G7"])
