@@ -32,6 +32,10 @@ _SHAPES = {
                             (5.0, 1.9), (6.0, 4.0)],
     "left-end-overshoot": [(0.0, 0.0), (1.0, 1.0), (1.25, -3.0), (2.0, -3.1), (3.0, 0.0), (3.2, 2.0),
                            (3.3, 2.05)],
+    # |three-point slope| = 3.5 × the end's secant (2): limited to 3 × (not 4 ×, not 3 ÷)
+    "left-end-limited": [(0.0, 0.0), (1.0, 2.0), (1.5, -0.75), (2.5, -1.0), (3.0, 0.5), (4.0, 0.6)],
+    # the end's second interval flat: the end keeps its three-point slope
+    "flat-second-interval": [(0.0, 0.0), (1.0, 1.0), (2.0, 1.0), (3.0, 2.5), (3.5, 2.6), (5.0, 2.0)],
     "flat-then-rising": [(0.1, 0.3), (0.2, 0.3), (0.35, 0.3), (0.5, 0.42), (0.9, 0.44), (1.0, 0.9),
                          (1.7, 0.95), (2.0, 0.95)],
     # knots at binary fractions: the arrays' lookup grid then has a cell starting exactly on the
@@ -329,3 +333,24 @@ def test_viscosity_and_sound_speed(t):
     assert atmosphere.sound_speed(ScalarMath, t) == pytest.approx(a, rel=1e-14)
     assert atmosphere.viscosity(np, np.array([t]))[0] == pytest.approx(mu, rel=1e-14)
     assert atmosphere.sound_speed(np, np.array([t]))[0] == pytest.approx(a, rel=1e-14)
+
+
+@pytest.mark.parametrize("h_site, t_site, p_site", [(500.0, 300.0, 95000.0), (15000.0, 205.0, math.nan),
+                                                     (-2000.0, math.nan, math.nan), (26000.0, 240.0, 2000.0)])
+def test_profile_fields_the_air_integrator_reads(h_site, t_site, p_site):
+    """core/air.py reads a Profile's site temperature, layer-base temperatures, the integral
+    G = ∫dh/T at the layer bases and ln p(0): each as the closed forms give them."""
+    dt = 0.0 if math.isnan(t_site) else t_site - ref.isa_t(h_site)
+    want_t_site = ref.isa_t(h_site) + dt
+    want_t_base = (288.15 + dt, 216.65 + dt, 216.65 + dt)
+    want_g = (ref.Atmosphere._g(11000.0, dt), ref.Atmosphere._g(20000.0, dt))
+    site_air = ref.Atmosphere(h_site, t_site, p_site)
+    want_log_p0 = math.log(site_air.p_site) + ref.K_HYD * ref.Atmosphere._g(h_site, dt)
+    for xp, wrap in ((ScalarMath, float), (np, np.array)):
+        prof = atmosphere.Profile(xp, wrap(h_site), wrap(t_site), wrap(p_site))
+        assert float(prof.t_site) == pytest.approx(want_t_site, rel=1e-13)
+        assert float(prof.offset) == pytest.approx(dt, abs=1e-11)
+        assert [float(t) for t in prof.t_base] == pytest.approx(want_t_base, rel=1e-13)
+        assert [float(g) for g in prof.g_base[1:]] == pytest.approx(want_g, rel=1e-12)
+        assert float(prof.log_p0) == pytest.approx(want_log_p0, rel=1e-13)
+        assert float(prof.temperature(h_site)) == pytest.approx(want_t_site, rel=1e-13)
