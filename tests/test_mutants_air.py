@@ -354,3 +354,18 @@ def test_profile_fields_the_air_integrator_reads(h_site, t_site, p_site):
         assert [float(g) for g in prof.g_base[1:]] == pytest.approx(want_g, rel=1e-12)
         assert float(prof.log_p0) == pytest.approx(want_log_p0, rel=1e-13)
         assert float(prof.temperature(h_site)) == pytest.approx(want_t_site, rel=1e-13)
+
+
+def test_a_cold_profile_as_arrays_warns_of_nothing():
+    """A very cold site (100 K at sea level: 2.5 K at 15 km) evaluated as arrays across the three
+    layers: the closed forms' values, and no floating-point warning for the user to see (each
+    layer's formula is evaluated only where it stays in its domain)."""
+    import warnings
+
+    h = np.array([-4000.0, 5000.0, 11000.0, 15000.0, 20000.0, 26000.0, 32000.0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = atmosphere.isa(h, 0.0, 100.0, math.nan)
+    for k, hk in enumerate(h):
+        for name, want in zip(FIELDS, reference(float(hk), 0.0, 100.0, math.nan)):
+            assert getattr(got, name)[k] == pytest.approx(want, rel=1e-11), (name, hk)
