@@ -288,6 +288,7 @@ def test_below_the_floor_is_refused_by_name_and_value():
     # the site too
     err = refusal(0.0, -5001.0)
     assert (err.parameter, err.value) == ("altitude_m", -5001.0)
+    assert err.accepted == "at least -5000 m (ISA's floor)"
     err = refusal(0.0, math.nan, 290.0)
     assert err.parameter == "altitude_m" and "finite" in err.accepted
 
