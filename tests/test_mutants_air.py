@@ -370,3 +370,15 @@ def test_a_cold_profile_as_arrays_warns_of_nothing():
     for k, hk in enumerate(h):
         for name, want in zip(FIELDS, reference(float(hk), 0.0, 100.0, math.nan)):
             assert getattr(got, name)[k] == pytest.approx(want, rel=1e-11), (name, hk)
+
+
+@pytest.mark.parametrize("site, limit", [(0.0, 71.5), (2000.0, 58.5), (5000.0, 39.0)])
+def test_just_below_the_coldest_limit_is_refused(site, limit):
+    """T_site = T_ISA(site) − 216.65 K exactly (decimal: 288.15 − 0.0065·site − 216.65) puts 0 K in
+    the 11-20 km layer: three rounding steps below it the site's air is refused, never flown."""
+    t = limit
+    for _ in range(3):
+        t = math.nextafter(t, -math.inf)
+    for args in ((site, site, t), (np.array([site]), np.array([site]), np.array([t]))):
+        err = refusal(*args)
+        assert err.parameter == "temperature_K" and err.value == t
