@@ -6,7 +6,8 @@ mutmut chooses a mutant's tests from the coverage it recorded before the run, so
 written afterwards are not chosen for it until a new run re-records it. This script
 copies the test files into the stage (build/mutation/mutants/tests/, or
 $ROTFRAME_MUTATION_STAGE/mutants/tests/) and runs them with each mutant switched on
-(mutmut's MUTANT_UNDER_TEST), one fresh process per mutant, a minute at most each,
+(mutmut's MUTANT_UNDER_TEST), one fresh process per mutant (ten minutes at most each, a
+time-out reported as undecided, not as a kill),
 after checking that they pass with no mutant switched on.
 MUTANT may be a glob (``'rotframe.core.uniform.*'``); ``--survivors`` takes the
 survivors of the last run that match it. Prints ``killed`` or ``SURVIVED`` per mutant
@@ -23,7 +24,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STAGE = os.environ.get("ROTFRAME_MUTATION_STAGE", os.path.join(ROOT, "build", "mutation"))
-TIMEOUT_S = 60
+TIMEOUT_S = int(os.environ.get("ROTFRAME_RECHECK_TIMEOUT_S", "600"))
 
 
 def survivors(stage: str) -> list[str]:
@@ -56,7 +57,7 @@ def main(argv: list[str]) -> int:
         print(clean.stdout[-3000:])
         print("the tests fail with no mutant switched on")
         return 2
-    left = []
+    left, undecided = [], []
     for name in names:
         env = {**os.environ, "MUTANT_UNDER_TEST": name, "PYTHONPATH": mutants}
         try:
@@ -64,12 +65,17 @@ def main(argv: list[str]) -> int:
                                   env=env, capture_output=True, text=True, timeout=TIMEOUT_S)
             killed = done.returncode != 0
         except subprocess.TimeoutExpired:
-            killed = True  # mutmut counts a timeout as killed too
+            # Not a kill: on a loaded machine the unmutated tests can take this long too
+            # (mutmut's own limit is relative to the clean run's time).
+            print("TIMEOUT   " + name, flush=True)
+            undecided.append(name)
+            continue
         print(("killed    " if killed else "SURVIVED  ") + name, flush=True)
         if not killed:
             left.append(name)
-    print(f"{len(names) - len(left)} killed, {len(left)} survived of {len(names)}")
-    return 1 if left else 0
+    killed = len(names) - len(left) - len(undecided)
+    print(f"{killed} killed, {len(left)} survived, {len(undecided)} timed out (undecided) of {len(names)}")
+    return 1 if left or undecided else 0
 
 
 if __name__ == "__main__":
