@@ -124,7 +124,10 @@ class TestRotationIntegrals:
             if largest:
                 value = series.horner(coeffs[:n], largest * largest)
                 assert value == pytest.approx(float(exact(largest)), rel=4 * EPS)
-        if n > 1:  # one term fewer would not be exact to rounding
+        # the first term left out is below half an ulp of the sum, for all four series; one term
+        # fewer would not be
+        assert all(abs(s[n] / s[0]) * largest ** (2 * n) < 0.5 * EPS for s in uniform._SERIES)
+        if n > 1:
             worst = max(abs(s[n - 1] / s[0]) * largest ** (2 * (n - 1)) for s in uniform._SERIES)
             assert worst >= 0.5 * EPS
 
@@ -319,3 +322,314 @@ class TestApex:
             with pytest.raises(InvalidInput) as info:
                 uniform.apex((0.0, 0.0, 10.0), (0.0, 0.0, vz), 45.0)
             assert info.value.parameter == "velocity_m_s" and "upward" in info.value.accepted
+
+
+# ── launches from the ground (mex65, mex66) ───────────────────────────────
+
+def track_and_right(azimuth):
+    a = math.radians(azimuth)
+    return np.array([-math.cos(a), math.sin(a), 0.0]), np.array([math.sin(a), math.cos(a), 0.0])
+
+
+LAUNCHES = [(300.0, 30.0, 35.0, 90.0), (120.0, 70.0, -50.0, 200.0), (800.0, 15.0, 10.0, 321.0)]
+
+
+class TestLaunch:
+    @pytest.mark.parametrize("speed, angle, lat, azimuth", LAUNCHES)
+    def test_every_field_against_the_references(self, speed, angle, lat, azimuth):
+        g, w, radius = 9.79, 2e-4, 3e6
+        v0 = tuple(ref_sphere.launch_velocity(speed, angle, azimuth))
+        track, right = track_and_right(azimuth)
+        r = launch.launch(speed, angle, lat, azimuth, g, w, radius)
+        t0 = 2 * v0[2] / g
+        assert r.flight_time_s == pytest.approx(t0, rel=1e-15)
+        assert r.range_m == pytest.approx(speed**2 * math.sin(2 * math.radians(angle)) / g, rel=1e-14)
+        assert r.perturbation == pytest.approx(w * t0, rel=1e-15)
+        assert r.flat_earth_strain == pytest.approx(r.range_m / radius, rel=1e-15)
+        exact = ref_landing((0.0, 0.0, 0.0), v0, lat, g, w)
+        assert r.flight_time_exact_s == pytest.approx(exact.time, rel=1e-12)
+        assert r.south_exact_m == pytest.approx(exact.position[0], rel=1e-9)
+        assert r.east_exact_m == pytest.approx(exact.position[1], rel=1e-9)
+        assert r.right_exact_m == pytest.approx(exact.displacement @ right, rel=1e-8)
+        assert r.downrange_exact_m == pytest.approx(exact.displacement @ track, rel=1e-8)
+        assert r.landing_status_exact == 0 and r.landing_status_sphere == 0 and r.range_status_sphere == 0
+        round_earth = ref_fly((0.0, 0.0, 0.0), v0, lat, g, w, radius)
+        still = ref_fly((0.0, 0.0, 0.0), v0, lat, g, 0.0, radius)
+        assert r.flight_time_sphere_s == pytest.approx(round_earth.landing.time, rel=1e-9)
+        assert r.south_sphere_m == pytest.approx(round_earth.landing.position[0], rel=1e-7)
+        assert r.east_sphere_m == pytest.approx(round_earth.landing.position[1], rel=1e-7)
+        assert r.right_sphere_m == pytest.approx(round_earth.landing.position @ right, rel=1e-6)
+        range_sphere = still.landing.position @ track
+        assert r.range_sphere_m == pytest.approx(range_sphere, rel=1e-9)
+        assert r.downrange_sphere_m == pytest.approx(round_earth.landing.position @ track - range_sphere,
+                                                     rel=1e-5, abs=1e-7 * range_sphere)
+
+    @pytest.mark.parametrize("speed, angle, lat, azimuth", LAUNCHES + [(50.0, 45.0, -20.0, 0.0)])
+    @pytest.mark.parametrize("w", [1e-7, -1e-7])
+    def test_first_order_fields_are_the_small_rotation_limit(self, speed, angle, lat, azimuth, w):
+        # at ωT ~ 1e-5 the exact deflections are the first-order ones to 1e-4 or better
+        g = 9.79
+        v0 = tuple(ref_sphere.launch_velocity(speed, angle, azimuth))
+        track, right = track_and_right(azimuth)
+        exact = ref_landing((0.0, 0.0, 0.0), v0, lat, g, w)
+        r = launch.launch(speed, angle, lat, azimuth, g, w)
+        size = np.linalg.norm(exact.displacement[:2])
+        assert r.right_first_m == pytest.approx(exact.displacement @ right, rel=1e-4, abs=1e-4 * size)
+        assert r.downrange_first_m == pytest.approx(exact.displacement @ track, rel=1e-4, abs=1e-4 * size)
+        shift = exact.time - exact.flat_time
+        second_order = 10 * (w * exact.flat_time) ** 2 * exact.flat_time  # due north the shift is O(ω²)
+        assert r.flight_time_first_s - r.flight_time_s == pytest.approx(shift, rel=1e-4, abs=second_order)
+
+    def test_due_east_reduces_to_mex65_and_mex66(self):
+        v, lat, g = 200.0, 40.0, 9.81
+        s, c = math.sin(math.radians(lat)), math.cos(math.radians(lat))
+        for alpha in (20.0, 45.0, 75.0):
+            a = math.radians(alpha)
+            r = launch.launch(v, alpha, lat, 90.0, g, OMEGA)
+            rng = v * v * math.sin(2 * a) / g
+            assert r.right_first_m == pytest.approx(4 * OMEGA * v**3 * s * math.sin(a) ** 2 * math.cos(a) / g**2,
+                                                    rel=1e-12)
+            mex66 = math.sqrt(2 * rng**3 / g) * OMEGA * c * (math.tan(a) ** -0.5 - math.tan(a) ** 1.5 / 3)
+            assert r.downrange_first_m == pytest.approx(mex66, rel=1e-12)
+
+    def test_the_change_of_range_vanishes_exactly_at_sixty_degrees_due_east(self):
+        # mex66's bracket cot^½α − ⅓tan^{3/2}α is zero at α = 60°: exactly 0, as a float and in arrays
+        r = launch.launch(100.0, 60.0, 45.0, 90.0)
+        assert r.downrange_first_m == 0.0
+        r = launch.launch(100.0, np.array([60.0, 30.0]), 45.0, 90.0)
+        assert r.downrange_first_m[0] == 0.0 and r.downrange_first_m[1] > 0
+        # a deflection is not rounded away when it is merely small against its terms
+        r = launch.launch(100.0, 59.99, 45.0, 90.0)
+        assert r.downrange_first_m > 0
+        assert launch._sum_or_zero(np, 1.0, -1.0 + 1e-14) == pytest.approx(1e-14, rel=1e-2)
+        assert launch._sum_or_zero(np, 1.0, -1.0 + 4 * EPS) == 0.0
+        assert launch._sum_or_zero(np, -2.0, 3.0) == 1.0
+
+    def test_arrays_equal_scalar_calls(self):
+        speed, angle, lat, azimuth = (np.array(v) for v in zip(*LAUNCHES))
+        arrays = launch.launch(speed, angle, lat, azimuth, 9.79, 2e-4, 3e6)
+        for k, case in enumerate(LAUNCHES):
+            one = launch.launch(*case, 9.79, 2e-4, 3e6)
+            for field, value in zip(one._fields, one):
+                assert getattr(arrays, field)[k] == pytest.approx(value, rel=1e-12, abs=1e-12), field
+
+    def test_launch_velocity(self):
+        v = launch.launch_velocity(10.0, 30.0, 0.0)  # due north: −x
+        assert v == pytest.approx((-10 * math.cos(math.radians(30)), 0.0, 5.0), abs=1e-14)
+        v = launch.launch_velocity(np.array([10.0, 4.0]), 90.0, 135.0)
+        assert np.allclose(v[2], [10.0, 4.0], rtol=1e-15) and np.allclose(v[:2], 0.0, atol=1e-15)
+        v = launch.launch_velocity(2.0, 0.0, 135.0)  # south-east, level
+        assert v == pytest.approx((math.sqrt(2.0), math.sqrt(2.0), 0.0), rel=1e-15, abs=1e-15)
+
+    @pytest.mark.parametrize("args, kwargs, name", [
+        ((0.0, 30.0, 45.0), {}, "speed_m_s"), ((math.inf, 30.0, 45.0), {}, "speed_m_s"),
+        ((10.0, 0.0, 45.0), {}, "angle_deg"), ((10.0, 90.0001, 45.0), {}, "angle_deg"),
+        ((10.0, 30.0, 45.0, math.inf), {}, "azimuth_deg"), ((10.0, 30.0, 91.0), {}, "lat_deg"),
+        ((10.0, 30.0, 45.0), dict(g_m_s2=0.0), "g_m_s2"), ((10.0, 30.0, 45.0), dict(omega_rad_s=math.nan), "omega_rad_s"),
+        ((10.0, 30.0, 45.0), dict(radius_m=0.0), "radius_m"), ((10.0, 30.0, 45.0), dict(radius_m=math.inf), "radius_m")])
+    def test_bad_arguments_are_named(self, args, kwargs, name):
+        with pytest.raises(InvalidInput) as info:
+            launch.launch(*args, **kwargs)
+        assert info.value.parameter == name
+        if name == "angle_deg":
+            assert info.value.accepted == "an elevation in (0, 90] degrees"
+
+    def test_straight_up_is_accepted(self):
+        r = launch.launch(20.0, 90.0, 45.0)
+        assert r.range_m == pytest.approx(0.0, abs=1e-12) and r.landing_status_exact == 0
+
+
+# ── the vertical throw (mex62) ────────────────────────────────────────────
+
+class TestVerticalThrow:
+    def test_every_field_against_the_references(self):
+        h, lat, g, w, radius = 300.0, -28.0, 9.79, 4e-4, 2.5e6
+        v = math.sqrt(2 * g * h)
+        r = launch.vertical_throw(lat, height_m=h, g_m_s2=g, omega_rad_s=w, radius_m=radius)
+        start = ((0.0, 0.0, 0.0), (0.0, 0.0, v), lat, g, w)
+        assert r.apex_height_m == h and r.speed_m_s == pytest.approx(v, rel=1e-15)
+        t0 = 2 * v / g
+        assert r.flight_time_s == pytest.approx(t0, rel=1e-15) and r.perturbation == pytest.approx(w * t0, rel=1e-15)
+        assert r.flat_earth_strain == pytest.approx(h / radius, rel=1e-15)
+        c = math.cos(math.radians(lat))
+        assert r.land_east_first_m == pytest.approx(-4 / 3 * w * c * math.sqrt(8 * h**3 / g), rel=1e-13)
+        assert r.apex_east_first_m == pytest.approx(0.5 * r.land_east_first_m, rel=1e-15)
+        down = ref_landing(*start)
+        t_top, r_top = ref_apex(*start)
+        assert r.flight_time_exact_s == pytest.approx(down.time, rel=1e-12)
+        assert r.land_east_exact_m == pytest.approx(down.position[1], rel=1e-9)
+        assert r.land_south_exact_m == pytest.approx(down.position[0], rel=1e-8)
+        assert r.apex_time_exact_s == pytest.approx(t_top, rel=1e-11)
+        assert (r.apex_south_exact_m, r.apex_east_exact_m, r.apex_height_exact_m) == pytest.approx(tuple(r_top),
+                                                                                                     rel=1e-8)
+        assert r.apex_status_exact == 0 and r.landing_status_exact == 0
+        assert r.apex_status_sphere == 0 and r.landing_status_sphere == 0
+        flight = ref_fly((0.0, 0.0, 0.0), (0.0, 0.0, v), lat, g, w, radius)
+        assert r.flight_time_sphere_s == pytest.approx(flight.landing.time, rel=1e-9)
+        assert r.land_east_sphere_m == pytest.approx(flight.landing.position[1], rel=1e-7)
+        assert r.land_south_sphere_m == pytest.approx(flight.landing.position[0], rel=1e-4, abs=1e-9)
+        assert r.apex_time_sphere_s == pytest.approx(flight.apex.time, rel=1e-9)
+        assert r.apex_east_sphere_m == pytest.approx(flight.apex.position[1], rel=1e-7)
+        assert r.apex_south_sphere_m == pytest.approx(flight.apex.position[0], rel=1e-4, abs=1e-9)
+        assert r.apex_height_sphere_m == pytest.approx(flight.apex.position[2], rel=1e-9)
+
+    def test_speed_or_height_give_the_same_throw(self):
+        by_height = launch.vertical_throw(30.0, height_m=80.0, g_m_s2=9.8)
+        by_speed = launch.vertical_throw(30.0, speed_m_s=math.sqrt(2 * 9.8 * 80.0), g_m_s2=9.8)
+        for field, value in zip(by_height._fields, by_height):
+            assert getattr(by_speed, field) == pytest.approx(value, rel=1e-13, abs=1e-15), field
+        assert by_speed.apex_height_m == pytest.approx(80.0, rel=1e-15)
+
+    def test_second_order_north_south_parts(self):
+        # −32/3 (Coriolis) + 8/3 (centrifugal) = −8 units of ω²h²sc/g; gravity's gradient +8: sphere 0
+        h, lat, g, w = 100.0, 50.0, 9.8, 1e-5
+        s, c = math.sin(math.radians(lat)), math.cos(math.radians(lat))
+        unit = w * w * h * h * s * c / g
+        v = math.sqrt(2 * g * h)
+        r = launch.vertical_throw(lat, height_m=h, g_m_s2=g, omega_rad_s=w)
+        start = ((0.0, 0.0, 0.0), (0.0, 0.0, v), lat, g, w)
+        coriolis = split_forces(*start, True, False)[0]
+        centrifugal = split_forces(*start, False, True)[0]
+        both = split_forces(*start, True, True)[0]
+        assert r.land_south_second_coriolis_m == pytest.approx(coriolis, rel=1e-3)
+        assert r.land_south_second_centrifugal_m == pytest.approx(centrifugal, rel=1e-3)
+        assert r.land_south_second_m == pytest.approx(both, rel=1e-3)
+        assert r.land_south_second_m == pytest.approx(-8 * unit, rel=1e-14)
+        assert r.land_south_second_gradient_m == pytest.approx(8 * unit, rel=1e-14)
+        assert r.land_south_second_sphere_m == 0.0
+        # the sphere's exact offset is O(ω³)-small next to the uniform model's
+        assert abs(r.land_south_sphere_m) < 1e-2 * abs(r.land_south_exact_m)
+
+    def test_exactly_one_of_height_and_speed(self):
+        for kwargs in ({}, dict(height_m=1.0, speed_m_s=1.0)):
+            with pytest.raises(ValueError, match="exactly one of height_m and speed_m_s"):
+                launch.vertical_throw(45.0, **kwargs)
+        for kwargs, name in ((dict(height_m=0.0), "height_m"), (dict(speed_m_s=-1.0), "speed_m_s"),
+                             (dict(height_m=1.0, radius_m=0.0), "radius_m"), (dict(height_m=1.0, g_m_s2=-1.0), "g_m_s2"),
+                             (dict(height_m=1.0, omega_rad_s=math.inf), "omega_rad_s")):
+            with pytest.raises(InvalidInput) as info:
+                launch.vertical_throw(45.0, **kwargs)
+            assert info.value.parameter == name
+        with pytest.raises(InvalidInput) as info:
+            launch.vertical_throw(-90.01, height_m=1.0)
+        assert info.value.parameter == "lat_deg"
+
+
+# ── the drop from rest (mex61, mex63) ─────────────────────────────────────
+
+class TestFall:
+    def test_second_order_parts_against_single_force_integrations(self):
+        h, lat, g, w = 150.0, -35.0, 9.8, 1e-5
+        s, c = math.sin(math.radians(lat)), math.cos(math.radians(lat))
+        r = fall.fall_from_rest(h, lat, g, w)
+        start = ((0.0, 0.0, h), (0.0, 0.0, 0.0), lat, g, w)
+        assert r.south_second_coriolis_m == pytest.approx(split_forces(*start, True, False)[0], rel=1e-3)
+        assert r.south_second_centrifugal_m == pytest.approx(split_forces(*start, False, True)[0], rel=1e-3)
+        assert r.south_second_m == pytest.approx(split_forces(*start, True, True)[0], rel=1e-3)
+        assert r.east_first_m == pytest.approx(split_forces(*start, True, True)[1], rel=1e-3)
+        assert r.east_first_m == pytest.approx(w * c * math.sqrt(8 * h**3 / g) / 3, rel=1e-14)
+        assert r.south_second_sphere_m == pytest.approx(4 * w * w * h * h * s * c / g, rel=1e-14)
+        assert r.south_second_gradient_m == pytest.approx(2.5 * w * w * h * h * s * c / g, rel=1e-14)
+        assert r.fall_time_s == pytest.approx(math.sqrt(2 * h / g), rel=1e-15)
+
+    def test_sphere_and_exact_columns(self):
+        h, lat, g, w, radius = 400.0, 25.0, 9.79, 5e-4, 3e6
+        r = fall.fall_from_rest(h, lat, g, w, radius)
+        exact = ref_landing((0.0, 0.0, h), (0.0, 0.0, 0.0), lat, g, w)
+        flight = ref_fly((0.0, 0.0, h), (0.0, 0.0, 0.0), lat, g, w, radius)
+        assert r.fall_time_exact_s == pytest.approx(exact.time, rel=1e-12)
+        assert (r.south_exact_m, r.east_exact_m) == pytest.approx(tuple(exact.position[:2]), rel=1e-9)
+        assert r.fall_time_sphere_s == pytest.approx(flight.landing.time, rel=1e-9)
+        assert r.east_sphere_m == pytest.approx(flight.landing.position[1], rel=1e-7)
+        assert r.south_sphere_m == pytest.approx(flight.landing.position[0], rel=1e-6)
+        assert r.landing_status_exact == 0 and r.landing_status_sphere == 0
+        assert r.perturbation == pytest.approx(w * math.sqrt(2 * h / g), rel=1e-15)
+        assert r.flat_earth_strain == pytest.approx(h / radius, rel=1e-15)
+
+    @pytest.mark.parametrize("kwargs, name", [(dict(height_m=0.0), "height_m"), (dict(lat_deg=90.01), "lat_deg"),
+                                              (dict(g_m_s2=0.0), "g_m_s2"), (dict(omega_rad_s=math.nan), "omega_rad_s"),
+                                              (dict(radius_m=-1.0), "radius_m")])
+    def test_bad_arguments_are_named(self, kwargs, name):
+        args = {**dict(height_m=10.0, lat_deg=45.0), **kwargs}
+        with pytest.raises(InvalidInput) as info:
+            fall.fall_from_rest(**args)
+        assert info.value.parameter == name
+
+    @pytest.mark.parametrize("lat", [40.0, -65.0])
+    def test_second_order_south_path_is_the_small_rotation_limit(self, lat):
+        h, g, w = 200.0, 9.8, 1e-5
+        ref = ref_landing((0.0, 0.0, h), (0.0, 0.0, 0.0), lat, g, w)
+        for t in (0.4 * ref.time, ref.time):
+            got = fall.second_order_south_path(t, h, lat, g, w)
+            assert got == pytest.approx(ref.solution.sol(t)[0], rel=1e-3)
+        ts = np.array([1.0, 2.0])
+        assert np.allclose(fall.second_order_south_path(ts, h, lat, g, w),
+                           [fall.second_order_south_path(t, h, lat, g, w) for t in ts], rtol=1e-15)
+
+
+# ── the local frame and the series helpers ────────────────────────────────
+
+class TestFrame:
+    @pytest.mark.parametrize("lat", [0.0, 35.0, -60.0, 90.0, -90.0])
+    def test_axis_cross_is_the_rotation_axis_cross_product(self, lat):
+        n_hat = reference.omega_vector(lat, 1.0)
+        s, c = frame.latitude_sincos(np, lat)
+        v = np.array([1.5, -2.0, 3.25])
+        assert close(frame.axis_cross(s, c, tuple(v)), np.cross(n_hat, v), 1e-15, 1e-15)
+        assert close(frame.axis_cross2(s, c, tuple(v)), np.cross(n_hat, np.cross(n_hat, v)), 1e-15, 1e-15)
+        assert close(frame.earth_rotation_vector(lat, 2.0), 2.0 * n_hat, 1e-15, 1e-15)
+        assert close(frame.cross(tuple(v), (0.5, 4.0, -1.0)), np.cross(v, [0.5, 4.0, -1.0]), 1e-15)
+
+    def test_latitude_sincos_is_exact_at_the_poles_only(self):
+        s, c = frame.latitude_sincos(np, np.array([90.0, -90.0, 89.9999, 0.0]))
+        assert list(s[:2]) == [1.0, -1.0] and list(c[:2]) == [0.0, 0.0]
+        assert c[2] > 0 and s[3] == 0.0 and c[3] == 1.0
+
+    def test_zero_skipping_helpers(self):
+        a = np.array([2.0, 3.0])
+        assert frame.times(0.0, a) == 0.0 and type(frame.times(0.0, a)) is float
+        assert list(frame.times(2.0, a)) == [4.0, 6.0] and frame.times(a, 0.0) == 0.0
+        assert frame.plus(0.0, a) is a and frame.plus(a, 0.0) is a and list(frame.plus(a, 1.0)) == [3.0, 4.0]
+        assert frame.is_zero(0.0) and not frame.is_zero(np.float64(0.0)) and not frame.is_zero(1e-300)
+        assert frame.scale(2.0, (1.0, -2.0, 3.0)) == (2.0, -4.0, 6.0)
+        assert frame.dot((1.0, 2.0, 3.0), (-1.0, 0.5, 2.0)) == 6.0
+        assert frame.add((1.0, 2.0, 3.0), (0.5, 0.25, -1.0)) == (1.5, 2.25, 2.0)
+
+    @pytest.mark.parametrize("azimuth", [0.0, 30.0, 90.0, 225.0, -45.0])
+    def test_azimuth_and_right_units(self, azimuth):
+        track, right = track_and_right(azimuth)
+        assert close(frame.azimuth_unit(azimuth), track, 0, 1e-15)
+        assert close(frame.right_unit(azimuth), right, 0, 1e-15)
+        # right is the track turned 90° clockwise seen from above: track × right = −ẑ
+        assert close(np.cross(track, right), [0.0, 0.0, -1.0], 0, 1e-15)
+        u = frame.azimuth_unit(np.array([azimuth, azimuth + 90.0]))
+        assert close([u[0][1], u[1][1]], track_and_right(azimuth + 90.0)[0][:2], 0, 1e-15)
+
+    @pytest.mark.parametrize("lat, w, name", [(90.5, 1.0, "lat_deg"), (10.0, math.inf, "omega_rad_s")])
+    def test_rotation_vector_names_bad_arguments(self, lat, w, name):
+        with pytest.raises(InvalidInput) as info:
+            frame.earth_rotation_vector(lat, w)
+        assert info.value.parameter == name
+
+
+class TestSeries:
+    def test_horner_sums_the_polynomial(self):
+        coeffs = [1.0, -2.0, 0.5, 3.0]
+        for u in (0.0, 0.3, -1.7):
+            assert series.horner(coeffs, u) == pytest.approx(sum(c * u**k for k, c in enumerate(coeffs)), rel=1e-15)
+        u = np.array([0.3, -1.7])
+        assert np.allclose(series.horner(coeffs, u), [series.horner(coeffs, float(x)) for x in u], rtol=1e-15)
+        assert series.horner([2.5], 7.0) == 2.5 and series.horner([2.5], u).shape == (2,)
+
+    def test_the_coefficients_are_taylors(self):
+        for k in range(12):
+            assert series.SIN_COEFFS[k] == pytest.approx((-1) ** k / math.factorial(2 * k + 1), rel=1e-15)
+            assert series.OMC_COEFFS[k] == pytest.approx((-1) ** k / math.factorial(2 * k + 2), rel=1e-15)
+        assert len(series.SIN_COEFFS) == len(series.OMC_COEFFS) == 12
+
+    def test_largest_and_take(self):
+        assert series.largest(uniform.ScalarMath, -2.5) == 2.5
+        assert series.largest(np, np.array([[1.0, -4.0], [3.0, 2.0]])) == 4.0
+        values = np.arange(6.0)
+        assert list(series.take(values, np.array([5, 1]))) == [5.0, 1.0]
+        assert series.take(3, np.array([0])) == 3
