@@ -115,7 +115,7 @@ class TestRotationIntegrals:
         for k, t in enumerate(small):
             assert (a[k], b[k]) == pytest.approx(mp_integrals(t), rel=8 * EPS, abs=1e-300)
 
-    @pytest.mark.parametrize("largest", [0.0, 1e-8, 1e-3, 0.1, 0.5, 0.99])
+    @pytest.mark.parametrize("largest", [0.0, 1e-8, 1e-3, 0.01, 0.1, 0.15, 0.31, 0.5, 0.99])
     def test_series_length_is_enough_and_shortest(self, largest):
         n = uniform._terms_needed(largest)
         assert n is not None and 1 <= n <= 12
@@ -404,6 +404,10 @@ class TestLaunch:
         assert launch._sum_or_zero(np, 1.0, -1.0 + 1e-14) == pytest.approx(1e-14, rel=1e-2)
         assert launch._sum_or_zero(np, 1.0, -1.0 + 4 * EPS) == 0.0
         assert launch._sum_or_zero(np, -2.0, 3.0) == 1.0
+        # the bound is 8 ulps of the terms' size, inclusive: a sum of 16ε from terms of size 2 is
+        # rounding (zero), 17ε is not
+        assert launch._sum_or_zero(np, 1.0 + 8 * EPS, -(1.0 - 8 * EPS)) == 0.0
+        assert launch._sum_or_zero(np, 1.0, -(1.0 - 17 * EPS)) == pytest.approx(17 * EPS, rel=1e-15)
 
     def test_arrays_equal_scalar_calls(self):
         speed, angle, lat, azimuth = (np.array(v) for v in zip(*LAUNCHES))
