@@ -438,9 +438,26 @@ class TestLaunch:
         if name == "angle_deg":
             assert info.value.accepted == "an elevation in (0, 90] degrees"
 
-    def test_straight_up_is_accepted(self):
+    def test_the_default_azimuth_is_due_east(self):
+        default, east = launch.launch(150.0, 40.0, 30.0), launch.launch(150.0, 40.0, 30.0, 90.0)
+        for field, value in zip(east._fields, east):
+            assert getattr(default, field) == value, field
+
+    @pytest.mark.parametrize("angle", [0.0, -5.0, 90.5])
+    def test_a_bad_elevation_is_reported_with_its_value(self, angle):
+        with pytest.raises(InvalidInput) as info:
+            launch.launch(10.0, angle, 45.0)
+        assert info.value.parameter == "angle_deg" and info.value.value == angle and info.value.index is None
+        with pytest.raises(InvalidInput) as info:
+            launch.launch(10.0, np.array([30.0, angle]), 45.0)
+        assert info.value.value == angle and info.value.index == (1,)
+
+    def test_straight_up_and_grazing_launches_are_accepted(self):
         r = launch.launch(20.0, 90.0, 45.0)
         assert r.range_m == pytest.approx(0.0, abs=1e-12) and r.landing_status_exact == 0
+        r = launch.launch(300.0, 0.5, 45.0)  # half a degree above the horizon
+        assert r.range_m == pytest.approx(300.0**2 * math.sin(math.radians(1.0)) / G0, rel=1e-14)
+        assert r.landing_status_exact == 0 and r.landing_status_sphere == 0
 
 
 # ── the vertical throw (mex62) ────────────────────────────────────────────
@@ -549,6 +566,15 @@ class TestFall:
         assert r.landing_status_exact == 0 and r.landing_status_sphere == 0
         assert r.perturbation == pytest.approx(w * math.sqrt(2 * h / g), rel=1e-15)
         assert r.flat_earth_strain == pytest.approx(h / radius, rel=1e-15)
+
+    def test_a_start_above_a_fast_small_planets_level_ground_is_outside_the_sphere_model(self):
+        # ω = 0.05 rad/s, R = 1 km: 3 km up the centrifugal potential beats gravity's, the
+        # spherical model does not apply there (status OUTSIDE, NaN), the uniform model does
+        r = fall.fall_from_rest(3000.0, 0.0, 9.8, 0.05, 1000.0)
+        assert r.landing_status_sphere == 3 and math.isnan(r.south_sphere_m) and math.isnan(r.fall_time_sphere_s)
+        assert r.landing_status_exact == 0 and math.isfinite(r.fall_time_exact_s)
+        r = fall.fall_from_rest(np.array([3000.0, 100.0]), 0.0, 9.8, 0.05, 1000.0)
+        assert list(r.landing_status_sphere) == [3, 0] and math.isfinite(r.fall_time_sphere_s[1])
 
     @pytest.mark.parametrize("kwargs, name", [(dict(height_m=0.0), "height_m"), (dict(lat_deg=90.01), "lat_deg"),
                                               (dict(g_m_s2=0.0), "g_m_s2"), (dict(omega_rad_s=math.nan), "omega_rad_s"),
