@@ -438,6 +438,18 @@ class TestLaunch:
         if name == "angle_deg":
             assert info.value.accepted == "an elevation in (0, 90] degrees"
 
+    def test_no_rotation_no_deflection(self):
+        r = launch.launch(250.0, 35.0, 40.0, 120.0, 9.8, 0.0, 2e6)
+        assert r.landing_status_sphere == 0 and r.range_status_sphere == 0
+        assert r.range_sphere_m == pytest.approx(ref_fly((0.0, 0.0, 0.0), tuple(ref_sphere.launch_velocity(
+            250.0, 35.0, 120.0)), 40.0, 9.8, 0.0, 2e6).landing.position @ track_and_right(120.0)[0], rel=1e-9)
+        assert r.downrange_sphere_m == 0.0 and r.right_sphere_m == pytest.approx(0.0, abs=1e-9)
+        assert r.right_first_m == 0.0 and r.downrange_first_m == 0.0 and r.perturbation == 0.0
+        assert r.right_exact_m == pytest.approx(0.0, abs=1e-12) and r.flight_time_exact_s == r.flight_time_s
+        t = launch.vertical_throw(40.0, height_m=50.0, g_m_s2=9.8, omega_rad_s=0.0)
+        assert t.land_east_first_m == 0.0 and t.land_east_exact_m == 0.0 and t.land_east_sphere_m == 0.0
+        assert t.apex_status_sphere == 0 and t.landing_status_sphere == 0
+
     def test_the_default_azimuth_is_due_east(self):
         default, east = launch.launch(150.0, 40.0, 30.0), launch.launch(150.0, 40.0, 30.0, 90.0)
         for field, value in zip(east._fields, east):
