@@ -277,13 +277,32 @@ class TestLanding:
         one = uniform.landing((0.0, 0.0, float(heights[-1])), (0.0, 0.0, 0.0), 40.0, 9.8, OMEGA)
         assert result.position_m[1][-1] == pytest.approx(one.position_m[1], rel=1e-13)
 
+    def test_small_arrays_all_on_newtons_path_get_whole_arrays(self):
+        heights = np.array([1.0, 20.0, 300.0])
+        result = uniform.landing((0.0, 0.0, heights), (0.0, 0.0, 0.0), 40.0)
+        assert result.status.dtype == np.int8 and result.status.shape == (3,) and not result.status.any()
+        assert len(result.position_m) == 3 and len(result.displacement_m) == 3
+        for vector in (result.position_m, result.displacement_m):
+            assert vector[2].shape == (3,) and not vector[2].any()
+        for k, h in enumerate(heights):
+            one = uniform.landing((0.0, 0.0, float(h)), (0.0, 0.0, 0.0), 40.0)
+            assert result.position_m[1][k] == pytest.approx(one.position_m[1], rel=1e-14)
+
     def test_start_on_the_ground_must_move_up(self):
         with pytest.raises(InvalidInput) as info:
             uniform.landing((0.0, 0.0, -1e-9), (0.0, 0.0, 5.0), 45.0)
         assert info.value.parameter == "position_m" and info.value.accepted == "on or above the ground (z >= 0)"
+        assert info.value.value == -1e-9
+        with pytest.raises(InvalidInput) as info:
+            uniform.landing((0.0, 0.0, 0.0), (1.0, 0.0, -2.0), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == -2.0
+        assert info.value.accepted == "upward when starting on the ground"
         with pytest.raises(InvalidInput) as info:
             uniform.landing((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), 45.0)
         assert info.value.parameter == "velocity_m_s"
+        # just above the ground at rest, or on it moving up slowly: both fine
+        assert uniform.landing((0.0, 0.0, 0.5), (0.0, 0.0, 0.0), 45.0).status == uniform.FOUND
+        assert uniform.landing((0.0, 0.0, 0.0), (0.0, 0.0, 0.5), 45.0).status == uniform.FOUND
         with pytest.raises(InvalidInput) as info:
             uniform.landing((0.0, 0.0, np.array([0.0, 0.0])), (0.0, 0.0, np.array([1.0, 0.0])), 45.0)
         assert info.value.parameter == "velocity_m_s" and info.value.index == (1,)
