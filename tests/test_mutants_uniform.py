@@ -320,6 +320,34 @@ class TestApex:
         assert top.time_s == pytest.approx(t_top, rel=1e-11)
         assert close(top.position_m, r_top, 1e-9, 1e-12)
 
+    @pytest.mark.parametrize("east", [10.0, -10.0])
+    def test_a_fast_rotation_with_a_certified_top(self, east):
+        # ωT = 0.1, z concave throughout (2ωv < g): bracketed Newton, several steps to rounding;
+        # eastward the Eötvös push puts the top after the flat-Earth one, westward before it
+        case = ((0.0, 0.0, 0.0), (0.0, east, 10.0), 30.0, 9.8, 0.05)
+        assert uniform._concave_until(uniform._problem(*case)[0], 2 * 10.0 / 9.8)
+        t_top, r_top = ref_apex(*case)
+        assert (t_top > 10.0 / 9.8) == (east > 0)
+        top = uniform.apex(*case)
+        assert top.status == uniform.FOUND and top.time_s == pytest.approx(t_top, rel=1e-12)
+        assert close(top.position_m, r_top, 1e-9, 1e-12)
+        tops = uniform.apex(case[0], (0.0, np.array([east, east]), 10.0), 30.0, 9.8, 0.05)
+        assert list(tops.time_s) == pytest.approx([t_top, t_top], rel=1e-12)
+
+    def test_certified_tops_converging_at_different_steps(self):
+        # all on the bracketed Newton path; the slow ones converge first and must stay put
+        rates = np.array([0.05, 0.0, OMEGA, 0.02, 1e-6])
+        tops = uniform.apex((0.0, 0.0, 0.0), (0.0, -10.0, 10.0), 30.0, 9.8, rates)
+        assert tops.time_s.dtype == float and list(tops.status) == [0] * 5
+        for k, w in enumerate(rates):
+            one = uniform.apex((0.0, 0.0, 0.0), (0.0, -10.0, 10.0), 30.0, 9.8, float(w))
+            assert tops.time_s[k] == pytest.approx(one.time_s, rel=1e-14)
+            assert tops.position_m[1][k] == pytest.approx(one.position_m[1], rel=1e-12, abs=1e-300)
+        # no rotation: the flat-Earth top
+        assert tops.time_s[1] == pytest.approx(10.0 / 9.8, rel=1e-15)
+        assert tops.position_m[1][1] == pytest.approx(-100.0 / 9.8, rel=1e-15)
+        assert tops.position_m[2][1] == pytest.approx(50.0 / 9.8, rel=1e-15)
+
     def test_arrays_mixing_certified_and_stepped_tops(self):
         cases = [(R0, V0, LAT, G, OMEGA), ((1e7, 0.0, 10.0), (0.0, 0.0, 3.0), 40.0, 9.8, 1e-3),
                  (R0, V0, LAT, G, 0.5), ((0.0, 5.0, 1.0), (2.0, 0.0, 30.0), 10.0, 9.7, 2e-3)]
