@@ -369,6 +369,7 @@ class TestApex:
             with pytest.raises(InvalidInput) as info:
                 uniform.apex((0.0, 0.0, 10.0), (0.0, 0.0, vz), 45.0)
             assert info.value.parameter == "velocity_m_s" and "upward" in info.value.accepted
+            assert info.value.value == vz
 
 
 # ── launches from the ground (mex65, mex66) ───────────────────────────────
