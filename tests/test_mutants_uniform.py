@@ -339,6 +339,7 @@ class TestApex:
         rates = np.array([0.05, 0.0, OMEGA, 0.02, 1e-6])
         tops = uniform.apex((0.0, 0.0, 0.0), (0.0, -10.0, 10.0), 30.0, 9.8, rates)
         assert tops.time_s.dtype == float and list(tops.status) == [0] * 5
+        assert tops.status.dtype == np.int8 and tops.status.shape == (5,)
         for k, w in enumerate(rates):
             one = uniform.apex((0.0, 0.0, 0.0), (0.0, -10.0, 10.0), 30.0, 9.8, float(w))
             assert tops.time_s[k] == pytest.approx(one.time_s, rel=1e-14)
