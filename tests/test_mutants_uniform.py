@@ -1,0 +1,726 @@
+"""Tests written to kill mutants that survived `bash scripts/mutation.sh` (docs/mutation.md,
+docs/mutation-uniform.md) in the uniform model and the commands built on it: core/uniform.py,
+launch.py, fall.py, series.py, frame.py. Array paths against scalar calls, the solver's
+branches (series or closed forms, Newton or safe steps, whole arrays or chunks), error fields,
+and the results against independent references: DOP853 integrations of the equation of motion
+(tests/reference.py, tests/reference_sphere.py, and small ones here with single forces switched
+on), mpmath for the rotation integrals, published closed forms (mex61-mex66)."""
+
+import functools
+import math
+
+import mpmath
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import reference
+import reference_sphere as ref_sphere
+from rotframe.core import InvalidInput, fall, frame, launch, series, uniform
+from rotframe.core.constants import EARTH_MEAN_RADIUS_M as R_EARTH
+from rotframe.core.constants import EARTH_ROTATION_RATE_RAD_S as OMEGA
+from rotframe.core.constants import STANDARD_GRAVITY_M_S2 as G0
+
+EPS = np.finfo(float).eps
+
+
+def close(actual, expected, rel, abs_=0.0):
+    actual, expected = np.asarray(actual, float), np.asarray(expected, float)
+    return bool(np.all(np.abs(actual - expected) <= rel * np.abs(expected) + abs_))
+
+
+@functools.lru_cache(maxsize=None)
+def ref_landing(r0, v0, lat, g, w):
+    return reference.integrate(list(r0), list(v0), lat, g, w)
+
+
+@functools.lru_cache(maxsize=None)
+def ref_apex(r0, v0, lat, g, w):
+    return reference.apex(list(r0), list(v0), lat, g, w)
+
+
+@functools.lru_cache(maxsize=None)
+def ref_fly(r0, v0, lat, g, w, radius):
+    return ref_sphere.fly(list(r0), list(v0), lat, g, w, radius=radius)
+
+
+@functools.lru_cache(maxsize=None)
+def split_forces(r0, v0, lat, g, w, coriolis, centrifugal):
+    """Landing point of the uniform model with only the chosen fictitious forces (DOP853 on the
+    deviation from the flat parabola; O(ω²) parts are read off at a small ω)."""
+    r0, v0 = np.array(r0, float), np.array(v0, float)
+    wv = reference.omega_vector(lat, w)
+    zhat = np.array([0.0, 0.0, 1.0])
+
+    def rhs(t, y):
+        r = r0 + v0 * t - 0.5 * g * zhat * t * t + y[:3]
+        v = v0 - g * zhat * t + y[3:]
+        acc = np.zeros(3)
+        if coriolis:
+            acc = acc - 2 * np.cross(wv, v)
+        if centrifugal:
+            acc = acc - np.cross(wv, np.cross(wv, r))
+        return np.concatenate([y[3:], acc])
+
+    t_flat = (v0[2] + math.sqrt(v0[2] ** 2 + 2 * g * r0[2])) / g
+    descent = math.sqrt(v0[2] ** 2 + 2 * g * r0[2])
+    sol = solve_ivp(rhs, (0.0, 2 * t_flat), np.zeros(6), method="DOP853", rtol=1e-12, atol=1e-30,
+                    dense_output=True)
+    # z = 0: −descent δ − ½gδ² + d_z(t_flat + δ) = 0, Newton on the dense output (d_z is tiny)
+    delta = 0.0
+    for _ in range(20):
+        f = -descent * delta - 0.5 * g * delta * delta + sol.sol(t_flat + delta)[2]
+        delta += f / (descent + g * delta)
+    d = sol.sol(t_flat + delta)
+    return r0 + v0 * (t_flat + delta) + d[:3]
+
+
+# ── rotation integrals A(θ), B(θ) ──────────────────────────────────────────
+
+def mp_integrals(theta):
+    """A(θ), B(θ) from their closed forms at 120 digits (the cancellation at θ = 1e-9 costs 40)."""
+    with mpmath.workdps(120):
+        t = mpmath.mpf(theta)
+        if t == 0:
+            return 0.0, 0.0
+        a = (mpmath.sin(t) - t * mpmath.cos(t)) / t**2
+        b = (t**2 / 2 + 1 - mpmath.cos(t) - t * mpmath.sin(t)) / t**2
+        return float(a), float(b)
+
+
+THETAS = [0.0, 1e-9, -3e-5, 0.01, 0.2, -0.5, 0.9, 0.999, 1.0, -1.0, 1.5, 3.0, -7.0, 40.0]
+
+
+class TestRotationIntegrals:
+    @pytest.mark.parametrize("theta", THETAS)
+    def test_scalar_integrals_are_exact_to_rounding(self, theta):
+        a, b = uniform.rotation_integrals(uniform.ScalarMath, theta)
+        ea, eb = mp_integrals(theta)
+        assert a == pytest.approx(ea, rel=8 * EPS, abs=1e-300)
+        assert b == pytest.approx(eb, rel=8 * EPS, abs=1e-300)
+
+    def test_arrays_mixing_small_and_large_angles(self):
+        theta = np.array(THETAS)
+        a, b = uniform.rotation_integrals(np, theta)
+        for k, t in enumerate(THETAS):
+            ea, eb = mp_integrals(t)
+            assert a[k] == pytest.approx(ea, rel=8 * EPS, abs=1e-300), t
+            assert b[k] == pytest.approx(eb, rel=8 * EPS, abs=1e-300), t
+        # the series branch alone (all |θ| < 1), as long as needed, and the closed forms alone
+        small = theta[np.abs(theta) < 1]
+        a, b = uniform.rotation_integrals(np, small)
+        for k, t in enumerate(small):
+            assert (a[k], b[k]) == pytest.approx(mp_integrals(t), rel=8 * EPS, abs=1e-300)
+        a, b = uniform.rotation_integrals(np, small, None)  # forced through the closed forms' branch
+        for k, t in enumerate(small):
+            assert (a[k], b[k]) == pytest.approx(mp_integrals(t), rel=8 * EPS, abs=1e-300)
+
+    @pytest.mark.parametrize("largest", [0.0, 1e-8, 1e-3, 0.01, 0.1, 0.15, 0.31, 0.5, 0.99])
+    def test_series_length_is_enough_and_shortest(self, largest):
+        n = uniform._terms_needed(largest)
+        assert n is not None and 1 <= n <= 12
+        for coeffs, exact in ((series.SIN_COEFFS, lambda t: mpmath.sin(mpmath.mpf(t)) / t),
+                              (uniform._A_COEFFS, lambda t: mp_integrals(t)[0] / t)):
+            if largest:
+                value = series.horner(coeffs[:n], largest * largest)
+                assert value == pytest.approx(float(exact(largest)), rel=4 * EPS)
+        # the first term left out is below half an ulp of the sum, for all four series; one term
+        # fewer would not be
+        assert all(abs(s[n] / s[0]) * largest ** (2 * n) < 0.5 * EPS for s in uniform._SERIES)
+        if n > 1:
+            worst = max(abs(s[n - 1] / s[0]) * largest ** (2 * (n - 1)) for s in uniform._SERIES)
+            assert worst >= 0.5 * EPS
+
+    def test_no_series_from_one_radian(self):
+        assert uniform._terms_needed(1.0) is None and uniform._terms_needed(2.0) is None
+        assert uniform._terms_needed(np.nextafter(1.0, 0.0)) is not None
+
+
+# ── the exact uniform model: state, first-order path, landing, apex ───────
+
+R0, V0, LAT, G = (3.0, -4.0, 120.0), (7.0, 11.0, 15.0), -33.0, 9.8
+# ωT ≈ 5e-4 (Newton from the series), 0.37 (safe steps, series angles), 2.9 (safe steps, sin and cos)
+RATES = (OMEGA, 0.05, 0.5)
+
+
+class TestStateAt:
+    @pytest.mark.parametrize("w", RATES)
+    def test_state_matches_integration(self, w):
+        ref = ref_landing(R0, V0, LAT, G, w)
+        for t in (0.3 * ref.time, ref.time):
+            r, v = uniform.state_at(t, R0, V0, LAT, G, w)
+            d = ref.solution.sol(t)
+            flat_r = np.array(R0) + np.array(V0) * t - 0.5 * G * np.array([0, 0, 1.0]) * t * t
+            flat_v = np.array(V0) - G * np.array([0, 0, 1.0]) * t
+            assert close(np.array(r) - flat_r, d[:3], 1e-8, 1e-12)
+            assert close(np.array(v) - flat_v, d[3:], 1e-8, 1e-12)
+
+    @pytest.mark.parametrize("t", [math.nan, math.inf])
+    def test_a_bad_time_is_named(self, t):
+        with pytest.raises(InvalidInput) as info:
+            uniform.state_at(t, R0, V0, LAT)
+        assert info.value.parameter == "t_s"
+        with pytest.raises(InvalidInput) as info:
+            uniform.state_at(np.array([1.0, t]), R0, V0, LAT)
+        assert info.value.parameter == "t_s" and info.value.index == (1,)
+
+    @pytest.mark.parametrize("component", range(6))
+    def test_a_bad_start_component_is_named(self, component):
+        values = list(R0 + V0)
+        values[component] = math.inf
+        with pytest.raises(InvalidInput) as info:
+            uniform.state_at(1.0, tuple(values[:3]), tuple(values[3:]), LAT)
+        assert info.value.parameter == ("position_m" if component < 3 else "velocity_m_s")
+        values[component] = np.array([1.0, math.nan])
+        with pytest.raises(InvalidInput) as info:
+            uniform.landing(tuple(values[:3]), tuple(values[3:]), LAT)
+        assert info.value.parameter == ("position_m" if component < 3 else "velocity_m_s")
+        assert info.value.index == (1,)
+
+    @pytest.mark.parametrize("kwargs, name", [(dict(g_m_s2=0.0), "g_m_s2"), (dict(g_m_s2=math.inf), "g_m_s2"),
+                                              (dict(omega_rad_s=math.nan), "omega_rad_s"),
+                                              (dict(omega_rad_s=-math.inf), "omega_rad_s"),
+                                              (dict(lat_deg=90.5), "lat_deg")])
+    def test_bad_constants_are_named(self, kwargs, name):
+        args = {**dict(position_m=R0, velocity_m_s=V0, lat_deg=LAT), **kwargs}
+        for call in (lambda: uniform.state_at(1.0, **args), lambda: uniform.landing(**args),
+                     lambda: uniform.apex(**args)):
+            with pytest.raises(InvalidInput) as info:
+                call()
+            assert info.value.parameter == name
+
+
+class TestFirstOrderPath:
+    @pytest.mark.parametrize("lat", [LAT, 0.0, 90.0, 61.0])
+    def test_flat_parabola_plus_coriolis_on_it(self, lat):
+        # r₁ = −n̂ × (v₀t² − gẑt³/3), n̂ = (−cos λ, 0, sin λ); every component of r₀ different
+        t, w = 2.5, 2e-3
+        n_hat = reference.omega_vector(lat, 1.0)
+        r0, v0 = np.array(R0), np.array(V0)
+        flat = r0 + v0 * t - 0.5 * G * np.array([0, 0, 1.0]) * t * t
+        expected = flat - w * np.cross(n_hat, v0 * t * t - G * np.array([0, 0, 1.0]) * t**3 / 3)
+        got = uniform.first_order_path(t, R0, V0, lat, G, w)
+        assert close(got, expected, 1e-14, 1e-13)
+        # and it is the exact path to first order: the rest is O(ω²)
+        exact = ref_landing(R0, V0, lat, G, w).solution.sol(t)[:3] + flat
+        dev = np.abs(np.array(got) - exact)
+        assert np.all(dev <= 10 * (w * t) ** 2 * (np.linalg.norm(v0) * t + G * t * t + np.linalg.norm(r0)))
+
+
+class TestLanding:
+    @pytest.mark.parametrize("w", RATES)
+    @pytest.mark.parametrize("lat", [LAT, 0.0, 90.0])
+    def test_scalar_landing_matches_integration(self, w, lat):
+        ref = ref_landing(R0, V0, lat, G, w)
+        result = uniform.landing(R0, V0, lat, G, w)
+        assert result.status == uniform.FOUND
+        assert result.time_s == pytest.approx(ref.time, rel=1e-12)
+        assert result.flat_time_s == pytest.approx(ref.flat_time, rel=1e-15)
+        assert result.time_shift_s == pytest.approx(ref.time - ref.flat_time, rel=1e-7, abs=1e-14)
+        assert close(result.position_m, ref.position, 1e-9, 1e-12)
+        assert close(result.displacement_m, ref.displacement, 1e-8, 1e-12)
+        assert result.position_m[2] == 0.0 and result.displacement_m[2] == 0.0
+
+    # far from the axis the centrifugal force beats gravity (z is not concave) although ωT is
+    # small: those cases go to the safe steps while the rest stay on Newton's
+    FAR = ((1e7, 0.0, 10.0), (0.0, 0.0, 0.0), 40.0, 9.8, 1e-3)
+    NEAR = ((0.0, 2e3, 10.0), (1.0, 0.0, 0.0), 40.0, 9.8, 1e-3)
+
+    def test_arrays_mixing_newton_and_safe_steps(self):
+        cases = [self.NEAR, self.FAR, (R0, V0, LAT, G, OMEGA)]
+        r0 = tuple(np.array([c[0][i] for c in cases]) for i in range(3))
+        v0 = tuple(np.array([c[1][i] for c in cases]) for i in range(3))
+        lat, g, w = (np.array([c[k] for c in cases]) for k in (2, 3, 4))
+        result = uniform.landing(r0, v0, lat, g, w)
+        assert result.status.dtype == np.int8 and list(result.status) == [0, 0, 0]
+        for k, case in enumerate(cases):
+            ref = ref_landing(*case)
+            one = uniform.landing(*case)
+            assert result.time_s[k] == pytest.approx(ref.time, rel=1e-12)
+            assert result.time_shift_s[k] == pytest.approx(one.time_shift_s, rel=1e-12)
+            assert result.flat_time_s[k] == one.flat_time_s
+            for i in range(2):
+                assert result.position_m[i][k] == pytest.approx(ref.position[i], rel=1e-9)
+                assert result.displacement_m[i][k] == pytest.approx(ref.displacement[i], rel=1e-8)
+            assert result.position_m[2][k] == 0.0 and result.displacement_m[2][k] == 0.0
+
+    def test_arrays_of_fast_rotations_take_the_safe_steps(self):
+        w = np.array(RATES)
+        result = uniform.landing(R0, V0, LAT, G, w)
+        assert list(result.status) == [0, 0, 0] and result.position_m[2].shape == (3,)
+        for k, rate in enumerate(RATES):
+            ref = ref_landing(R0, V0, LAT, G, rate)
+            assert result.time_s[k] == pytest.approx(ref.time, rel=1e-12)
+            for i in range(2):
+                assert result.displacement_m[i][k] == pytest.approx(ref.displacement[i], rel=1e-8)
+
+    def test_large_arrays_are_solved_in_chunks_alike(self):
+        n = 2 * uniform._CHUNK + 5000
+        heights = np.linspace(1.0, 500.0, n)
+        x0 = np.zeros(n)
+        far = [3, uniform._CHUNK + 7, n - 1]  # one far case in each chunk: safe steps there
+        x0[far] = 1e7
+        result = uniform.landing((x0, 0.0, heights), (0.0, 2.0, 0.0), 40.0, 9.8, 1e-3)
+        assert result.status.shape == (n,) and not result.status.any()
+        assert result.position_m[2].shape == (n,) and not result.position_m[2].any()
+        for k in far + [0, uniform._CHUNK - 1, uniform._CHUNK, 2 * uniform._CHUNK + 1, n - 2]:
+            one = uniform.landing((float(x0[k]), 0.0, float(heights[k])), (0.0, 2.0, 0.0), 40.0, 9.8, 1e-3)
+            assert result.time_s[k] == pytest.approx(one.time_s, rel=1e-13)
+            assert result.flat_time_s[k] == pytest.approx(one.flat_time_s, rel=1e-15)
+            for i in range(2):
+                assert result.position_m[i][k] == pytest.approx(one.position_m[i], rel=1e-12)
+                assert result.displacement_m[i][k] == pytest.approx(one.displacement_m[i], rel=1e-9, abs=1e-12)
+        # all on Newton's path: one plain status for every chunk
+        result = uniform.landing((0.0, 0.0, heights), (0.0, 0.0, 0.0), 40.0, 9.8, OMEGA)
+        assert result.status.dtype == np.int8 and not result.status.any()
+        assert result.position_m[2].shape == (n,) and result.displacement_m[2].shape == (n,)
+        one = uniform.landing((0.0, 0.0, float(heights[-1])), (0.0, 0.0, 0.0), 40.0, 9.8, OMEGA)
+        assert result.position_m[1][-1] == pytest.approx(one.position_m[1], rel=1e-13)
+
+    def test_small_arrays_all_on_newtons_path_get_whole_arrays(self):
+        heights = np.array([1.0, 20.0, 300.0])
+        result = uniform.landing((0.0, 0.0, heights), (0.0, 0.0, 0.0), 40.0)
+        assert result.status.dtype == np.int8 and result.status.shape == (3,) and not result.status.any()
+        assert len(result.position_m) == 3 and len(result.displacement_m) == 3
+        for vector in (result.position_m, result.displacement_m):
+            assert vector[2].shape == (3,) and not vector[2].any()
+        for k, h in enumerate(heights):
+            one = uniform.landing((0.0, 0.0, float(h)), (0.0, 0.0, 0.0), 40.0)
+            assert result.position_m[1][k] == pytest.approx(one.position_m[1], rel=1e-14)
+
+    def test_start_on_the_ground_must_move_up(self):
+        with pytest.raises(InvalidInput) as info:
+            uniform.landing((0.0, 0.0, -1e-9), (0.0, 0.0, 5.0), 45.0)
+        assert info.value.parameter == "position_m" and info.value.accepted == "on or above the ground (z >= 0)"
+        assert info.value.value == -1e-9
+        with pytest.raises(InvalidInput) as info:
+            uniform.landing((0.0, 0.0, 0.0), (1.0, 0.0, -2.0), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == -2.0
+        assert info.value.accepted == "upward when starting on the ground"
+        with pytest.raises(InvalidInput) as info:
+            uniform.landing((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), 45.0)
+        assert info.value.parameter == "velocity_m_s"
+        # just above the ground at rest, or on it moving up slowly: both fine
+        assert uniform.landing((0.0, 0.0, 0.5), (0.0, 0.0, 0.0), 45.0).status == uniform.FOUND
+        assert uniform.landing((0.0, 0.0, 0.0), (0.0, 0.0, 0.5), 45.0).status == uniform.FOUND
+        with pytest.raises(InvalidInput) as info:
+            uniform.landing((0.0, 0.0, np.array([0.0, 0.0])), (0.0, 0.0, np.array([1.0, 0.0])), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.index == (1,)
+        # on the ground moving up, or above it at rest: both land
+        assert uniform.landing((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), 45.0).status == uniform.FOUND
+        assert uniform.landing((0.0, 0.0, 1.0), (0.0, 0.0, 0.0), 45.0).status == uniform.FOUND
+
+
+class TestApex:
+    @pytest.mark.parametrize("w", RATES)
+    def test_scalar_apex_matches_integration(self, w):
+        t_top, r_top = ref_apex(R0, V0, LAT, G, w)
+        top = uniform.apex(R0, V0, LAT, G, w)
+        assert top.status == uniform.FOUND
+        assert top.time_s == pytest.approx(t_top, rel=1e-11)
+        assert close(top.position_m, r_top, 1e-9, 1e-12)
+
+    @pytest.mark.parametrize("east", [10.0, -10.0])
+    def test_a_fast_rotation_with_a_certified_top(self, east):
+        # ωT = 0.1, z concave throughout (2ωv < g): bracketed Newton, several steps to rounding;
+        # eastward the Eötvös push puts the top after the flat-Earth one, westward before it
+        case = ((0.0, 0.0, 0.0), (0.0, east, 10.0), 30.0, 9.8, 0.05)
+        assert uniform._concave_until(uniform._problem(*case)[0], 2 * 10.0 / 9.8)
+        t_top, r_top = ref_apex(*case)
+        assert (t_top > 10.0 / 9.8) == (east > 0)
+        top = uniform.apex(*case)
+        assert top.status == uniform.FOUND and top.time_s == pytest.approx(t_top, rel=1e-12)
+        assert close(top.position_m, r_top, 1e-9, 1e-12)
+        tops = uniform.apex(case[0], (0.0, np.array([east, east]), 10.0), 30.0, 9.8, 0.05)
+        assert list(tops.time_s) == pytest.approx([t_top, t_top], rel=1e-12)
+
+    def test_certified_tops_converging_at_different_steps(self):
+        # all on the bracketed Newton path; the slow ones converge first and must stay put
+        rates = np.array([0.05, 0.0, OMEGA, 0.02, 1e-6])
+        tops = uniform.apex((0.0, 0.0, 0.0), (0.0, -10.0, 10.0), 30.0, 9.8, rates)
+        assert tops.time_s.dtype == float and list(tops.status) == [0] * 5
+        assert tops.status.dtype == np.int8 and tops.status.shape == (5,)
+        for k, w in enumerate(rates):
+            one = uniform.apex((0.0, 0.0, 0.0), (0.0, -10.0, 10.0), 30.0, 9.8, float(w))
+            assert tops.time_s[k] == pytest.approx(one.time_s, rel=1e-14)
+            assert tops.position_m[1][k] == pytest.approx(one.position_m[1], rel=1e-12, abs=1e-300)
+        # no rotation: the flat-Earth top
+        assert tops.time_s[1] == pytest.approx(10.0 / 9.8, rel=1e-15)
+        assert tops.position_m[1][1] == pytest.approx(-100.0 / 9.8, rel=1e-15)
+        assert tops.position_m[2][1] == pytest.approx(50.0 / 9.8, rel=1e-15)
+
+    def test_arrays_mixing_certified_and_stepped_tops(self):
+        cases = [(R0, V0, LAT, G, OMEGA), ((1e7, 0.0, 10.0), (0.0, 0.0, 3.0), 40.0, 9.8, 1e-3),
+                 (R0, V0, LAT, G, 0.5), ((0.0, 5.0, 1.0), (2.0, 0.0, 30.0), 10.0, 9.7, 2e-3)]
+        r0 = tuple(np.array([c[0][i] for c in cases]) for i in range(3))
+        v0 = tuple(np.array([c[1][i] for c in cases]) for i in range(3))
+        lat, g, w = (np.array([c[k] for c in cases]) for k in (2, 3, 4))
+        top = uniform.apex(r0, v0, lat, g, w)
+        assert list(top.status) == [0] * len(cases)
+        for k, case in enumerate(cases):
+            t_top, r_top = ref_apex(*case)
+            one = uniform.apex(*case)
+            assert top.time_s[k] == pytest.approx(t_top, rel=1e-11)
+            assert one.time_s == pytest.approx(t_top, rel=1e-11)
+            for i in range(3):
+                assert top.position_m[i][k] == pytest.approx(r_top[i], rel=1e-9)
+
+    def test_an_apex_needs_an_upward_start(self):
+        for vz in (0.0, -1.0):
+            with pytest.raises(InvalidInput) as info:
+                uniform.apex((0.0, 0.0, 10.0), (0.0, 0.0, vz), 45.0)
+            assert info.value.parameter == "velocity_m_s" and "upward" in info.value.accepted
+            assert info.value.value == vz
+
+
+# ── launches from the ground (mex65, mex66) ───────────────────────────────
+
+def track_and_right(azimuth):
+    a = math.radians(azimuth)
+    return np.array([-math.cos(a), math.sin(a), 0.0]), np.array([math.sin(a), math.cos(a), 0.0])
+
+
+LAUNCHES = [(300.0, 30.0, 35.0, 90.0), (120.0, 70.0, -50.0, 200.0), (800.0, 15.0, 10.0, 321.0)]
+
+
+class TestLaunch:
+    @pytest.mark.parametrize("speed, angle, lat, azimuth", LAUNCHES)
+    def test_every_field_against_the_references(self, speed, angle, lat, azimuth):
+        g, w, radius = 9.79, 2e-4, 3e6
+        v0 = tuple(ref_sphere.launch_velocity(speed, angle, azimuth))
+        track, right = track_and_right(azimuth)
+        r = launch.launch(speed, angle, lat, azimuth, g, w, radius)
+        t0 = 2 * v0[2] / g
+        assert r.flight_time_s == pytest.approx(t0, rel=1e-15)
+        assert r.range_m == pytest.approx(speed**2 * math.sin(2 * math.radians(angle)) / g, rel=1e-14)
+        assert r.perturbation == pytest.approx(w * t0, rel=1e-15)
+        assert r.flat_earth_strain == pytest.approx(r.range_m / radius, rel=1e-15)
+        exact = ref_landing((0.0, 0.0, 0.0), v0, lat, g, w)
+        assert r.flight_time_exact_s == pytest.approx(exact.time, rel=1e-12)
+        assert r.south_exact_m == pytest.approx(exact.position[0], rel=1e-9)
+        assert r.east_exact_m == pytest.approx(exact.position[1], rel=1e-9)
+        assert r.right_exact_m == pytest.approx(exact.displacement @ right, rel=1e-8)
+        assert r.downrange_exact_m == pytest.approx(exact.displacement @ track, rel=1e-8)
+        assert r.landing_status_exact == 0 and r.landing_status_sphere == 0 and r.range_status_sphere == 0
+        round_earth = ref_fly((0.0, 0.0, 0.0), v0, lat, g, w, radius)
+        still = ref_fly((0.0, 0.0, 0.0), v0, lat, g, 0.0, radius)
+        assert r.flight_time_sphere_s == pytest.approx(round_earth.landing.time, rel=1e-9)
+        assert r.south_sphere_m == pytest.approx(round_earth.landing.position[0], rel=1e-7)
+        assert r.east_sphere_m == pytest.approx(round_earth.landing.position[1], rel=1e-7)
+        assert r.right_sphere_m == pytest.approx(round_earth.landing.position @ right, rel=1e-6)
+        range_sphere = still.landing.position @ track
+        assert r.range_sphere_m == pytest.approx(range_sphere, rel=1e-9)
+        assert r.downrange_sphere_m == pytest.approx(round_earth.landing.position @ track - range_sphere,
+                                                     rel=1e-5, abs=1e-7 * range_sphere)
+
+    @pytest.mark.parametrize("speed, angle, lat, azimuth", LAUNCHES + [(50.0, 45.0, -20.0, 0.0)])
+    @pytest.mark.parametrize("w", [1e-7, -1e-7])
+    def test_first_order_fields_are_the_small_rotation_limit(self, speed, angle, lat, azimuth, w):
+        # at ωT ~ 1e-5 the exact deflections are the first-order ones to 1e-4 or better
+        g = 9.79
+        v0 = tuple(ref_sphere.launch_velocity(speed, angle, azimuth))
+        track, right = track_and_right(azimuth)
+        exact = ref_landing((0.0, 0.0, 0.0), v0, lat, g, w)
+        r = launch.launch(speed, angle, lat, azimuth, g, w)
+        size = np.linalg.norm(exact.displacement[:2])
+        assert r.right_first_m == pytest.approx(exact.displacement @ right, rel=1e-4, abs=1e-4 * size)
+        assert r.downrange_first_m == pytest.approx(exact.displacement @ track, rel=1e-4, abs=1e-4 * size)
+        shift = exact.time - exact.flat_time
+        second_order = 10 * (w * exact.flat_time) ** 2 * exact.flat_time  # due north the shift is O(ω²)
+        assert r.flight_time_first_s - r.flight_time_s == pytest.approx(shift, rel=1e-4, abs=second_order)
+
+    def test_due_east_reduces_to_mex65_and_mex66(self):
+        v, lat, g = 200.0, 40.0, 9.81
+        s, c = math.sin(math.radians(lat)), math.cos(math.radians(lat))
+        for alpha in (20.0, 45.0, 75.0):
+            a = math.radians(alpha)
+            r = launch.launch(v, alpha, lat, 90.0, g, OMEGA)
+            rng = v * v * math.sin(2 * a) / g
+            assert r.right_first_m == pytest.approx(4 * OMEGA * v**3 * s * math.sin(a) ** 2 * math.cos(a) / g**2,
+                                                    rel=1e-12)
+            mex66 = math.sqrt(2 * rng**3 / g) * OMEGA * c * (math.tan(a) ** -0.5 - math.tan(a) ** 1.5 / 3)
+            assert r.downrange_first_m == pytest.approx(mex66, rel=1e-12)
+
+    def test_the_change_of_range_vanishes_exactly_at_sixty_degrees_due_east(self):
+        # mex66's bracket cot^½α − ⅓tan^{3/2}α is zero at α = 60°: exactly 0, as a float and in arrays
+        r = launch.launch(100.0, 60.0, 45.0, 90.0)
+        assert r.downrange_first_m == 0.0
+        r = launch.launch(100.0, np.array([60.0, 30.0]), 45.0, 90.0)
+        assert r.downrange_first_m[0] == 0.0 and r.downrange_first_m[1] > 0
+        # a deflection is not rounded away when it is merely small against its terms
+        r = launch.launch(100.0, 59.99, 45.0, 90.0)
+        assert r.downrange_first_m > 0
+        assert launch._sum_or_zero(np, 1.0, -1.0 + 1e-14) == pytest.approx(1e-14, rel=1e-2)
+        assert launch._sum_or_zero(np, 1.0, -1.0 + 4 * EPS) == 0.0
+        assert launch._sum_or_zero(np, -2.0, 3.0) == 1.0
+        # the bound is 8 ulps of the terms' size, inclusive: a sum of 16ε from terms of size 2 is
+        # rounding (zero), 17ε is not
+        assert launch._sum_or_zero(np, 1.0 + 8 * EPS, -(1.0 - 8 * EPS)) == 0.0
+        assert launch._sum_or_zero(np, 1.0, -(1.0 - 17 * EPS)) == pytest.approx(17 * EPS, rel=1e-15)
+
+    def test_arrays_equal_scalar_calls(self):
+        speed, angle, lat, azimuth = (np.array(v) for v in zip(*LAUNCHES))
+        arrays = launch.launch(speed, angle, lat, azimuth, 9.79, 2e-4, 3e6)
+        for k, case in enumerate(LAUNCHES):
+            one = launch.launch(*case, 9.79, 2e-4, 3e6)
+            for field, value in zip(one._fields, one):
+                assert getattr(arrays, field)[k] == pytest.approx(value, rel=1e-12, abs=1e-12), field
+
+    def test_launch_velocity(self):
+        v = launch.launch_velocity(10.0, 30.0, 0.0)  # due north: −x
+        assert v == pytest.approx((-10 * math.cos(math.radians(30)), 0.0, 5.0), abs=1e-14)
+        v = launch.launch_velocity(np.array([10.0, 4.0]), 90.0, 135.0)
+        assert np.allclose(v[2], [10.0, 4.0], rtol=1e-15) and np.allclose(v[:2], 0.0, atol=1e-15)
+        v = launch.launch_velocity(2.0, 0.0, 135.0)  # south-east, level
+        assert v == pytest.approx((math.sqrt(2.0), math.sqrt(2.0), 0.0), rel=1e-15, abs=1e-15)
+
+    @pytest.mark.parametrize("args, kwargs, name", [
+        ((0.0, 30.0, 45.0), {}, "speed_m_s"), ((math.inf, 30.0, 45.0), {}, "speed_m_s"),
+        ((10.0, 0.0, 45.0), {}, "angle_deg"), ((10.0, 90.0001, 45.0), {}, "angle_deg"),
+        ((10.0, 30.0, 45.0, math.inf), {}, "azimuth_deg"), ((10.0, 30.0, 91.0), {}, "lat_deg"),
+        ((10.0, 30.0, 45.0), dict(g_m_s2=0.0), "g_m_s2"), ((10.0, 30.0, 45.0), dict(omega_rad_s=math.nan), "omega_rad_s"),
+        ((10.0, 30.0, 45.0), dict(radius_m=0.0), "radius_m"), ((10.0, 30.0, 45.0), dict(radius_m=math.inf), "radius_m")])
+    def test_bad_arguments_are_named(self, args, kwargs, name):
+        with pytest.raises(InvalidInput) as info:
+            launch.launch(*args, **kwargs)
+        assert info.value.parameter == name
+        if name == "angle_deg":
+            assert info.value.accepted == "an elevation in (0, 90] degrees"
+
+    def test_no_rotation_no_deflection(self):
+        r = launch.launch(250.0, 35.0, 40.0, 120.0, 9.8, 0.0, 2e6)
+        assert r.landing_status_sphere == 0 and r.range_status_sphere == 0
+        assert r.range_sphere_m == pytest.approx(ref_fly((0.0, 0.0, 0.0), tuple(ref_sphere.launch_velocity(
+            250.0, 35.0, 120.0)), 40.0, 9.8, 0.0, 2e6).landing.position @ track_and_right(120.0)[0], rel=1e-9)
+        assert r.downrange_sphere_m == 0.0 and r.right_sphere_m == pytest.approx(0.0, abs=1e-9)
+        assert r.right_first_m == 0.0 and r.downrange_first_m == 0.0 and r.perturbation == 0.0
+        assert r.right_exact_m == pytest.approx(0.0, abs=1e-12) and r.flight_time_exact_s == r.flight_time_s
+        t = launch.vertical_throw(40.0, height_m=50.0, g_m_s2=9.8, omega_rad_s=0.0)
+        assert t.land_east_first_m == 0.0 and t.land_east_exact_m == 0.0 and t.land_east_sphere_m == 0.0
+        assert t.apex_status_sphere == 0 and t.landing_status_sphere == 0
+
+    def test_the_default_azimuth_is_due_east(self):
+        default, east = launch.launch(150.0, 40.0, 30.0), launch.launch(150.0, 40.0, 30.0, 90.0)
+        for field, value in zip(east._fields, east):
+            assert getattr(default, field) == value, field
+
+    @pytest.mark.parametrize("angle", [0.0, -5.0, 90.5])
+    def test_a_bad_elevation_is_reported_with_its_value(self, angle):
+        with pytest.raises(InvalidInput) as info:
+            launch.launch(10.0, angle, 45.0)
+        assert info.value.parameter == "angle_deg" and info.value.value == angle and info.value.index is None
+        with pytest.raises(InvalidInput) as info:
+            launch.launch(10.0, np.array([30.0, angle]), 45.0)
+        assert info.value.value == angle and info.value.index == (1,)
+
+    def test_straight_up_and_grazing_launches_are_accepted(self):
+        r = launch.launch(20.0, 90.0, 45.0)
+        assert r.range_m == pytest.approx(0.0, abs=1e-12) and r.landing_status_exact == 0
+        r = launch.launch(300.0, 0.5, 45.0)  # half a degree above the horizon
+        assert r.range_m == pytest.approx(300.0**2 * math.sin(math.radians(1.0)) / G0, rel=1e-14)
+        assert r.landing_status_exact == 0 and r.landing_status_sphere == 0
+
+
+# ── the vertical throw (mex62) ────────────────────────────────────────────
+
+class TestVerticalThrow:
+    def test_every_field_against_the_references(self):
+        h, lat, g, w, radius = 300.0, -28.0, 9.79, 4e-4, 2.5e6
+        v = math.sqrt(2 * g * h)
+        r = launch.vertical_throw(lat, height_m=h, g_m_s2=g, omega_rad_s=w, radius_m=radius)
+        start = ((0.0, 0.0, 0.0), (0.0, 0.0, v), lat, g, w)
+        assert r.apex_height_m == h and r.speed_m_s == pytest.approx(v, rel=1e-15)
+        t0 = 2 * v / g
+        assert r.flight_time_s == pytest.approx(t0, rel=1e-15) and r.perturbation == pytest.approx(w * t0, rel=1e-15)
+        assert r.flat_earth_strain == pytest.approx(h / radius, rel=1e-15)
+        c = math.cos(math.radians(lat))
+        assert r.land_east_first_m == pytest.approx(-4 / 3 * w * c * math.sqrt(8 * h**3 / g), rel=1e-13)
+        assert r.apex_east_first_m == pytest.approx(0.5 * r.land_east_first_m, rel=1e-15)
+        down = ref_landing(*start)
+        t_top, r_top = ref_apex(*start)
+        assert r.flight_time_exact_s == pytest.approx(down.time, rel=1e-12)
+        assert r.land_east_exact_m == pytest.approx(down.position[1], rel=1e-9)
+        assert r.land_south_exact_m == pytest.approx(down.position[0], rel=1e-8)
+        assert r.apex_time_exact_s == pytest.approx(t_top, rel=1e-11)
+        assert (r.apex_south_exact_m, r.apex_east_exact_m, r.apex_height_exact_m) == pytest.approx(tuple(r_top),
+                                                                                                     rel=1e-8)
+        assert r.apex_status_exact == 0 and r.landing_status_exact == 0
+        assert r.apex_status_sphere == 0 and r.landing_status_sphere == 0
+        flight = ref_fly((0.0, 0.0, 0.0), (0.0, 0.0, v), lat, g, w, radius)
+        assert r.flight_time_sphere_s == pytest.approx(flight.landing.time, rel=1e-9)
+        assert r.land_east_sphere_m == pytest.approx(flight.landing.position[1], rel=1e-7)
+        assert r.land_south_sphere_m == pytest.approx(flight.landing.position[0], rel=1e-4, abs=1e-9)
+        assert r.apex_time_sphere_s == pytest.approx(flight.apex.time, rel=1e-9)
+        assert r.apex_east_sphere_m == pytest.approx(flight.apex.position[1], rel=1e-7)
+        assert r.apex_south_sphere_m == pytest.approx(flight.apex.position[0], rel=1e-4, abs=1e-9)
+        assert r.apex_height_sphere_m == pytest.approx(flight.apex.position[2], rel=1e-9)
+
+    def test_speed_or_height_give_the_same_throw(self):
+        by_height = launch.vertical_throw(30.0, height_m=80.0, g_m_s2=9.8)
+        by_speed = launch.vertical_throw(30.0, speed_m_s=math.sqrt(2 * 9.8 * 80.0), g_m_s2=9.8)
+        for field, value in zip(by_height._fields, by_height):
+            assert getattr(by_speed, field) == pytest.approx(value, rel=1e-13, abs=1e-15), field
+        assert by_speed.apex_height_m == pytest.approx(80.0, rel=1e-15)
+
+    def test_second_order_north_south_parts(self):
+        # −32/3 (Coriolis) + 8/3 (centrifugal) = −8 units of ω²h²sc/g; gravity's gradient +8: sphere 0
+        h, lat, g, w = 100.0, 50.0, 9.8, 1e-5
+        s, c = math.sin(math.radians(lat)), math.cos(math.radians(lat))
+        unit = w * w * h * h * s * c / g
+        v = math.sqrt(2 * g * h)
+        r = launch.vertical_throw(lat, height_m=h, g_m_s2=g, omega_rad_s=w)
+        start = ((0.0, 0.0, 0.0), (0.0, 0.0, v), lat, g, w)
+        coriolis = split_forces(*start, True, False)[0]
+        centrifugal = split_forces(*start, False, True)[0]
+        both = split_forces(*start, True, True)[0]
+        assert r.land_south_second_coriolis_m == pytest.approx(coriolis, rel=1e-3)
+        assert r.land_south_second_centrifugal_m == pytest.approx(centrifugal, rel=1e-3)
+        assert r.land_south_second_m == pytest.approx(both, rel=1e-3)
+        assert r.land_south_second_m == pytest.approx(-8 * unit, rel=1e-14)
+        assert r.land_south_second_gradient_m == pytest.approx(8 * unit, rel=1e-14)
+        assert r.land_south_second_sphere_m == 0.0
+        # the sphere's exact offset is O(ω³)-small next to the uniform model's
+        assert abs(r.land_south_sphere_m) < 1e-2 * abs(r.land_south_exact_m)
+
+    def test_exactly_one_of_height_and_speed(self):
+        for kwargs in ({}, dict(height_m=1.0, speed_m_s=1.0)):
+            with pytest.raises(ValueError, match="exactly one of height_m and speed_m_s"):
+                launch.vertical_throw(45.0, **kwargs)
+        for kwargs, name in ((dict(height_m=0.0), "height_m"), (dict(speed_m_s=-1.0), "speed_m_s"),
+                             (dict(height_m=1.0, radius_m=0.0), "radius_m"), (dict(height_m=1.0, g_m_s2=-1.0), "g_m_s2"),
+                             (dict(height_m=1.0, omega_rad_s=math.inf), "omega_rad_s")):
+            with pytest.raises(InvalidInput) as info:
+                launch.vertical_throw(45.0, **kwargs)
+            assert info.value.parameter == name
+        with pytest.raises(InvalidInput) as info:
+            launch.vertical_throw(-90.01, height_m=1.0)
+        assert info.value.parameter == "lat_deg"
+
+
+# ── the drop from rest (mex61, mex63) ─────────────────────────────────────
+
+class TestFall:
+    def test_second_order_parts_against_single_force_integrations(self):
+        h, lat, g, w = 150.0, -35.0, 9.8, 1e-5
+        s, c = math.sin(math.radians(lat)), math.cos(math.radians(lat))
+        r = fall.fall_from_rest(h, lat, g, w)
+        start = ((0.0, 0.0, h), (0.0, 0.0, 0.0), lat, g, w)
+        assert r.south_second_coriolis_m == pytest.approx(split_forces(*start, True, False)[0], rel=1e-3)
+        assert r.south_second_centrifugal_m == pytest.approx(split_forces(*start, False, True)[0], rel=1e-3)
+        assert r.south_second_m == pytest.approx(split_forces(*start, True, True)[0], rel=1e-3)
+        assert r.east_first_m == pytest.approx(split_forces(*start, True, True)[1], rel=1e-3)
+        assert r.east_first_m == pytest.approx(w * c * math.sqrt(8 * h**3 / g) / 3, rel=1e-14)
+        assert r.south_second_sphere_m == pytest.approx(4 * w * w * h * h * s * c / g, rel=1e-14)
+        assert r.south_second_gradient_m == pytest.approx(2.5 * w * w * h * h * s * c / g, rel=1e-14)
+        assert r.fall_time_s == pytest.approx(math.sqrt(2 * h / g), rel=1e-15)
+
+    def test_sphere_and_exact_columns(self):
+        h, lat, g, w, radius = 400.0, 25.0, 9.79, 5e-4, 3e6
+        r = fall.fall_from_rest(h, lat, g, w, radius)
+        exact = ref_landing((0.0, 0.0, h), (0.0, 0.0, 0.0), lat, g, w)
+        flight = ref_fly((0.0, 0.0, h), (0.0, 0.0, 0.0), lat, g, w, radius)
+        assert r.fall_time_exact_s == pytest.approx(exact.time, rel=1e-12)
+        assert (r.south_exact_m, r.east_exact_m) == pytest.approx(tuple(exact.position[:2]), rel=1e-9)
+        assert r.fall_time_sphere_s == pytest.approx(flight.landing.time, rel=1e-9)
+        assert r.east_sphere_m == pytest.approx(flight.landing.position[1], rel=1e-7)
+        assert r.south_sphere_m == pytest.approx(flight.landing.position[0], rel=1e-6)
+        assert r.landing_status_exact == 0 and r.landing_status_sphere == 0
+        assert r.perturbation == pytest.approx(w * math.sqrt(2 * h / g), rel=1e-15)
+        assert r.flat_earth_strain == pytest.approx(h / radius, rel=1e-15)
+
+    def test_a_start_above_a_fast_small_planets_level_ground_is_outside_the_sphere_model(self):
+        # ω = 0.05 rad/s, R = 1 km: 3 km up the centrifugal potential beats gravity's, the
+        # spherical model does not apply there (status OUTSIDE, NaN), the uniform model does
+        r = fall.fall_from_rest(3000.0, 0.0, 9.8, 0.05, 1000.0)
+        assert r.landing_status_sphere == 3 and math.isnan(r.south_sphere_m) and math.isnan(r.fall_time_sphere_s)
+        assert r.landing_status_exact == 0 and math.isfinite(r.fall_time_exact_s)
+        r = fall.fall_from_rest(np.array([3000.0, 100.0]), 0.0, 9.8, 0.05, 1000.0)
+        assert list(r.landing_status_sphere) == [3, 0] and math.isfinite(r.fall_time_sphere_s[1])
+
+    @pytest.mark.parametrize("kwargs, name", [(dict(height_m=0.0), "height_m"), (dict(lat_deg=90.01), "lat_deg"),
+                                              (dict(g_m_s2=0.0), "g_m_s2"), (dict(omega_rad_s=math.nan), "omega_rad_s"),
+                                              (dict(radius_m=-1.0), "radius_m")])
+    def test_bad_arguments_are_named(self, kwargs, name):
+        args = {**dict(height_m=10.0, lat_deg=45.0), **kwargs}
+        with pytest.raises(InvalidInput) as info:
+            fall.fall_from_rest(**args)
+        assert info.value.parameter == name
+
+    @pytest.mark.parametrize("lat", [40.0, -65.0])
+    def test_second_order_south_path_is_the_small_rotation_limit(self, lat):
+        h, g, w = 200.0, 9.8, 1e-5
+        ref = ref_landing((0.0, 0.0, h), (0.0, 0.0, 0.0), lat, g, w)
+        for t in (0.4 * ref.time, ref.time):
+            got = fall.second_order_south_path(t, h, lat, g, w)
+            assert got == pytest.approx(ref.solution.sol(t)[0], rel=1e-3)
+        ts = np.array([1.0, 2.0])
+        assert np.allclose(fall.second_order_south_path(ts, h, lat, g, w),
+                           [fall.second_order_south_path(t, h, lat, g, w) for t in ts], rtol=1e-15)
+
+
+# ── the local frame and the series helpers ────────────────────────────────
+
+class TestFrame:
+    @pytest.mark.parametrize("lat", [0.0, 35.0, -60.0, 90.0, -90.0])
+    def test_axis_cross_is_the_rotation_axis_cross_product(self, lat):
+        n_hat = reference.omega_vector(lat, 1.0)
+        s, c = frame.latitude_sincos(np, lat)
+        v = np.array([1.5, -2.0, 3.25])
+        assert close(frame.axis_cross(s, c, tuple(v)), np.cross(n_hat, v), 1e-15, 1e-15)
+        assert close(frame.axis_cross2(s, c, tuple(v)), np.cross(n_hat, np.cross(n_hat, v)), 1e-15, 1e-15)
+        assert close(frame.earth_rotation_vector(lat, 2.0), 2.0 * n_hat, 1e-15, 1e-15)
+        assert close(frame.cross(tuple(v), (0.5, 4.0, -1.0)), np.cross(v, [0.5, 4.0, -1.0]), 1e-15)
+
+    def test_latitude_sincos_is_exact_at_the_poles_only(self):
+        s, c = frame.latitude_sincos(np, np.array([90.0, -90.0, 89.9999, 0.0]))
+        assert list(s[:2]) == [1.0, -1.0] and list(c[:2]) == [0.0, 0.0]
+        assert c[2] > 0 and s[3] == 0.0 and c[3] == 1.0
+
+    def test_zero_skipping_helpers(self):
+        a = np.array([2.0, 3.0])
+        assert frame.times(0.0, a) == 0.0 and type(frame.times(0.0, a)) is float
+        assert list(frame.times(2.0, a)) == [4.0, 6.0] and frame.times(a, 0.0) == 0.0
+        assert frame.plus(0.0, a) is a and frame.plus(a, 0.0) is a and list(frame.plus(a, 1.0)) == [3.0, 4.0]
+        assert frame.is_zero(0.0) and not frame.is_zero(np.float64(0.0)) and not frame.is_zero(1e-300)
+        assert frame.scale(2.0, (1.0, -2.0, 3.0)) == (2.0, -4.0, 6.0)
+        assert frame.dot((1.0, 2.0, 3.0), (-1.0, 0.5, 2.0)) == 6.0
+        assert frame.add((1.0, 2.0, 3.0), (0.5, 0.25, -1.0)) == (1.5, 2.25, 2.0)
+
+    @pytest.mark.parametrize("azimuth", [0.0, 30.0, 90.0, 225.0, -45.0])
+    def test_azimuth_and_right_units(self, azimuth):
+        track, right = track_and_right(azimuth)
+        assert close(frame.azimuth_unit(azimuth), track, 0, 1e-15)
+        assert close(frame.right_unit(azimuth), right, 0, 1e-15)
+        # right is the track turned 90° clockwise seen from above: track × right = −ẑ
+        assert close(np.cross(track, right), [0.0, 0.0, -1.0], 0, 1e-15)
+        u = frame.azimuth_unit(np.array([azimuth, azimuth + 90.0]))
+        assert close([u[0][1], u[1][1]], track_and_right(azimuth + 90.0)[0][:2], 0, 1e-15)
+
+    @pytest.mark.parametrize("lat, w, name", [(90.5, 1.0, "lat_deg"), (10.0, math.inf, "omega_rad_s")])
+    def test_rotation_vector_names_bad_arguments(self, lat, w, name):
+        with pytest.raises(InvalidInput) as info:
+            frame.earth_rotation_vector(lat, w)
+        assert info.value.parameter == name
+
+
+class TestSeries:
+    def test_horner_sums_the_polynomial(self):
+        coeffs = [1.0, -2.0, 0.5, 3.0]
+        for u in (0.0, 0.3, -1.7):
+            assert series.horner(coeffs, u) == pytest.approx(sum(c * u**k for k, c in enumerate(coeffs)), rel=1e-15)
+        u = np.array([0.3, -1.7])
+        assert np.allclose(series.horner(coeffs, u), [series.horner(coeffs, float(x)) for x in u], rtol=1e-15)
+        assert series.horner([2.5], 7.0) == 2.5 and series.horner([2.5], u).shape == (2,)
+
+    def test_the_coefficients_are_taylors(self):
+        for k in range(12):
+            assert series.SIN_COEFFS[k] == pytest.approx((-1) ** k / math.factorial(2 * k + 1), rel=1e-15)
+            assert series.OMC_COEFFS[k] == pytest.approx((-1) ** k / math.factorial(2 * k + 2), rel=1e-15)
+        assert len(series.SIN_COEFFS) == len(series.OMC_COEFFS) == 12
+
+    def test_largest_and_take(self):
+        assert series.largest(uniform.ScalarMath, -2.5) == 2.5
+        assert series.largest(np, np.array([[1.0, -4.0], [3.0, 2.0]])) == 4.0
+        values = np.arange(6.0)
+        assert list(series.take(values, np.array([5, 1]))) == [5.0, 1.0]
+        assert series.take(3, np.array([0])) == 3
