@@ -369,7 +369,9 @@ def _csv_rows(text, source):
         if bad:
             return row, _CellError((header[bad[0]], bad[1])) if bad[0] < len(header) else bad[1]
         if len(cells) != len(header):
-            hint = " (is the file separated by another character?)" if len(header) == 1 and len(cells) == 1 else ""
+            # one cell holding another separator: the rows are not separated as the header is
+            other = len(cells) == 1 and any(d in cells[0] for d in _DELIMITERS if d != delimiter)
+            hint = " (is the file separated by another character?)" if other else ""
             return row, f"has {len(cells)} cell{'s' * (len(cells) != 1)} for {len(header)} columns{hint}"
         return row, {name: cell.strip() for name, cell in zip(header, cells)}
 
@@ -398,7 +400,8 @@ def _csv_rows(text, source):
                                or not _closes([line for _n, line in taken], delimiter)):
             # A stray quote swallowed the lines after it into one cell: each is read on its own.
             yield first - 1, (problem or _UNCLOSED) + (
-                f"; the {len(taken) - 1} line{'s' * (len(taken) > 2)} after it are read one by one")
+                f"; the {len(taken) - 1} line{'s' * (len(taken) > 2)} after it {'are' if len(taken) > 2 else 'is'} read "
+                "one by one")
             for number, line in taken[1:]:
                 if not _closes([line], delimiter):
                     yield number - 1, _UNCLOSED

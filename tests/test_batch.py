@@ -222,3 +222,13 @@ def test_warnings_are_found_once_per_check_in_evaluate_not_per_written_block():
     assert part.warnings(4, 10)[-1] == ["x is 9.0"]
     assert part.warnings(0, 3) == [[], [], []]
     assert calls == [10]  # no second look
+
+
+def test_a_row_separated_by_another_character_gets_the_hint_and_one_swallowed_line_reads_well(tmp_path):
+    """Was: the hint's condition (one column and one cell) could never hold with a cell count that
+    differs, so it was never shown; and "the 1 line after it are read"."""
+    path = write(tmp_path, "x.csv", 'height,lat\n100;45\n100\n1,"2\n3,4\n')
+    rows = records(run("fall", "--input", path, "--json"))
+    assert rows[0]["error"] == "has 1 cell for 2 columns (is the file separated by another character?)"
+    assert rows[1]["error"] == "has 1 cell for 2 columns"  # one cell, no other separator in it: no hint
+    assert rows[2]["error"].endswith("; the 1 line after it is read one by one") and rows[3]["height_m"] == 3.0
