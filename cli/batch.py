@@ -104,10 +104,10 @@ def _peek(stream, source: str) -> str:
             if not more:
                 break
             head += more
+    except UnicodeDecodeError:  # a ValueError: caught first
+        raise InputError("--input", f"{source!r} is not UTF-8 text") from None
     except (OSError, ValueError) as error:
         raise InputError("--input", f"cannot read {source!r}: {error}") from None
-    except UnicodeDecodeError:
-        raise InputError("--input", f"{source!r} is not UTF-8 text") from None
     return head
 
 

@@ -232,3 +232,15 @@ def test_a_row_separated_by_another_character_gets_the_hint_and_one_swallowed_li
     assert rows[0]["error"] == "has 1 cell for 2 columns (is the file separated by another character?)"
     assert rows[1]["error"] == "has 1 cell for 2 columns"  # one cell, no other separator in it: no hint
     assert rows[2]["error"].endswith("; the 1 line after it is read one by one") and rows[3]["height_m"] == 3.0
+
+
+def test_a_stream_that_is_not_utf8_from_its_start_is_called_so():
+    """Was "cannot read 'x': 'utf-8' codec can't decode byte 0xff…": UnicodeDecodeError is a ValueError,
+    and the look-ahead caught ValueError first (files and stdin are read with surrogateescape; a text
+    stream handed to read_records may be strict)."""
+    from rotframe.cli import batch
+    from rotframe.errors import InputError
+
+    with pytest.raises(InputError) as caught:
+        list(batch.read_records("x.csv", io.TextIOWrapper(io.BytesIO(b"\xff\xfeheight\n"), encoding="utf-8")))
+    assert caught.value.option == "--input" and caught.value.message == "'x.csv' is not UTF-8 text"
