@@ -85,3 +85,253 @@ def test_a_never_ending_line_names_the_input_option(monkeypatch):
 def test_only_the_cell_holding_the_bad_byte_is_named():
     raw = '{"lat": "45", "g": 9.8, "height": "1\udcff"}'
     assert batch._cells_of(json.loads(raw), raw) == ("height", "is not UTF-8 text (byte 0xff at character 2)")
+
+
+# --- the rest of the reader and the batch (survivors and untested mutants of the 2026-12-18 run) ---
+
+from typer.testing import CliRunner  # noqa: E402
+
+from rotframe.cli.app import app  # noqa: E402
+from rotframe.commands import fall as fall_command  # noqa: E402
+from rotframe.core import fall, launch  # noqa: E402
+
+runner = CliRunner()
+
+
+def read(text, source="x.csv"):
+    return list(batch.read_records(source, io.StringIO(text)))
+
+
+def refused(text, source="x.csv"):
+    with pytest.raises(InputError) as caught:
+        read(text, source)
+    assert caught.value.option == "--input"
+    return caught.value.message
+
+
+def batch_json(tmp_path, command, text, *args, name="in.csv"):
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    result = runner.invoke(app, [command, "--input", str(path), "--json", *args])
+    return result, [json.loads(line) for line in result.stdout.splitlines()]
+
+
+UNCLOSED = 'has a " that opens a quoted cell which does not close into a row'
+
+
+def test_csv_rows_are_numbered_by_data_line_and_blank_lines_keep_the_numbering():
+    got = read("height,lat\n100, 45 \n\n , \n 200 ,30\n")
+    assert got == [(0, ("height", "lat")), (1, {"height": "100", "lat": "45"}), (4, {"height": "200", "lat": "30"})]
+    assert isinstance(got[0][1], batch._Header) and type(got[1][1]) is dict
+
+
+@pytest.mark.parametrize("text, header", [
+    ("height;lat\n1;2\n", ["height", "lat"]),
+    ("height\tlat\n1\t2\n", ["height", "lat"]),
+    ("height;lat;name,x\n1;2;a,b\n", ["height", "lat", "name,x"]),  # the separator the header uses most
+    ("height,lat;x\n1,2;3\n", ["height", "lat;x"]),  # a tie: the comma
+    ("height\n1\n", ["height"]),  # no separator at all: the comma
+])
+def test_the_separator_is_the_one_the_header_uses_most(text, header):
+    got = read(text)
+    assert list(got[0][1]) == header and list(got[1][1]) == header
+
+
+def test_csv_header_problems_refuse_the_file():
+    assert refused("h\udcffeight,lat\n1,2\n") == "'x.csv': the header line is not UTF-8 text (byte 0xff at character 2)"
+    for header in ("height,height\n", "height,,lat\n", "height, height \n"):
+        assert refused(header + "1,2,3\n") == "'x.csv': the header line needs distinct, non-empty column names"
+    assert refused("height," + "x" * (batch.MAX_CELL + 1) + "\n").startswith(
+        "'x.csv': cannot read the header line (field larger than field limit")
+
+
+def test_csv_cells_that_were_not_utf8_name_their_column_and_cell_counts_are_checked():
+    got = read("height,lat\n1,2\udcff\n1,2,\udcff\n1\n1,2,3\n\udcff\n")
+    assert got[1:] == [(1, ("lat", "is not UTF-8 text (byte 0xff at character 2)")),
+                       (2, "is not UTF-8 text (byte 0xff at character 1)"),  # a cell beyond the columns
+                       (3, "has 1 cell for 2 columns"), (4, "has 3 cells for 2 columns"),
+                       (5, ("height", "is not UTF-8 text (byte 0xff at character 1)"))]
+    assert isinstance(got[1][1], batch._CellError) and not isinstance(got[2][1], batch._CellError)
+
+
+def test_a_quoted_cell_may_hold_line_ends_and_the_next_row_keeps_its_line_number():
+    assert read('name,height\n"a\nb",100\n"c",200\n')[1:] == [(1, {"name": "a\nb", "height": "100"}),
+                                                             (3, {"name": "c", "height": "200"})]
+
+
+def test_a_stray_quote_does_not_swallow_the_lines_after_it():
+    assert read('height,lat\n"100,45\n') == [(0, ("height", "lat")), (1, UNCLOSED)]
+    got = read('height,lat\n1,"2\n3,4\n5,6\n')
+    assert got[1:] == [(1, UNCLOSED + "; the 2 lines after it are read one by one"),
+                       (2, {"height": "3", "lat": "4"}), (3, {"height": "5", "lat": "6"})]
+    # the lines after it: a blank one yields nothing, one that does not close is an error of its own
+    got = read('height,lat\n1,"2\n\n 3,4\n"5\n')
+    assert got[1:] == [(1, UNCLOSED + "; the 3 lines after it are read one by one"),
+                       (3, {"height": "3", "lat": "4"}), (4, UNCLOSED)]
+    # the record swallowed a line and had the right cell count, but is not well-formed: "a"b
+    got = read('height,lat\n"a"b,"2\n3,4\n')
+    assert got[1][0] == 1 and got[1][1].startswith(UNCLOSED) and got[2] == (2, {"height": "3", "lat": "4"})
+    # the file ends inside the quote, on a last line without a line end
+    got = read('height,lat\n1,"2\n3,4')
+    assert got[1][0] == 1 and got[1][1].startswith(UNCLOSED) and got[2] == (2, {"height": "3", "lat": "4"})
+
+
+def test_closes_tells_whole_well_formed_records():
+    assert batch._closes(["1,2\n"], ",") and batch._closes(["1,2"], ",")  # a last line without its end
+    assert batch._closes(['a,"x\n', 'y"\n'], ",")
+    assert not batch._closes(['"a"b,1\n'], ",")  # a quote closed before something else than a separator
+    assert batch._closes(['"a;b";1\n'], ";") and not batch._closes(['"a;b";1\n'], ",")
+    assert not batch._closes(['1,"2\n', "3,4\n"], ",")
+    assert not batch._closes(['1,"2'], ",")
+
+
+def test_a_quoted_cell_longer_than_a_line_is_cut_and_reading_goes_on(monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 10)
+    monkeypatch.setattr(batch, "MAX_SKIP", 100)
+    got = read('height,lat\n1,"x\nxxxx\nxxxx\nxxxx\n2,3\n')
+    assert got[1:] == [(1, "a quoted cell runs on for more than 10 characters; the 2 lines after it are read one by one"),
+                       (2, "has 1 cell for 2 columns"), (3, "has 1 cell for 2 columns"),
+                       (4, "has 1 cell for 2 columns"), (5, {"height": "2", "lat": "3"})]
+
+
+def test_over_long_lines_become_error_records_in_their_place(monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 10)
+    monkeypatch.setattr(batch, "MAX_SKIP", 100)
+    long = "longer than 10 characters; not read"
+    assert read("height,lat\n1,2\n" + "9" * 30 + "\n3,4\n" + "8" * 30) == [
+        (0, ("height", "lat")), (1, {"height": "1", "lat": "2"}), (2, long), (3, {"height": "3", "lat": "4"}), (4, long)]
+    assert read('{"h":1}\n' + "9" * 30 + '\n{"h":2}\n' + "8" * 30) == [
+        (1, {"h": "1"}), (2, long), (3, {"h": "2"}), (4, long)]
+    assert read("height,lat\n" + "9" * 30 + "\n" + "8" * 30 + "\n") == [(0, ("height", "lat")), (1, long), (2, long)]
+
+
+def test_json_lines_are_numbered_by_line():
+    got = read('{"height": 1}\n\n{"height": 2} x\n[1]\n{"height": \n\udcff\n  {"lat": 3.5}  \n')
+    assert got == [(1, {"height": "1"}), (3, "not valid JSON (extra data after the object)"),
+                   (4, "each record must be a JSON object with the option names as keys"),
+                   (5, "not valid JSON (Expecting value)"), (6, "is not UTF-8 text (byte 0xff at character 1)"),
+                   (7, {"lat": "3.5"})]
+    assert got[0][1].original == {"height": 1}
+
+
+def test_json_arrays_are_numbered_by_position_and_read_in_pieces():
+    assert read('  [ {"height": 1} ,\n {"height": 2.5} ]  ') == [(1, {"height": "1"}), (2, {"height": "2.5"})]
+    assert read("[]") == [] and read("[ \n ]") == []
+    # far more than one read's worth (64 KiB) of space before a record, and a record across reads
+    text = "[" + " " * 70_000 + '{"height": 1}, {"name": "' + "n" * 60_000 + '", "height": 2}]'
+    got = read(text)
+    assert [n for n, _ in got] == [1, 2] and got[1][1]["name"] == "n" * 60_000 and got[1][1]["height"] == "2"
+    # a bad element is an error record; a break in the array ends the batch with one
+    assert read('[{"height": 1}, 5, {"height": 2}') == [
+        (1, {"height": "1"}), (2, "each record must be a JSON object with the option names as keys"),
+        (3, {"height": "2"}), (4, "'x.csv': expected ',' or ']' after record 3; the rest of the file is not read")]
+    assert read('[{"height": 1} {"height": 2}]') == [
+        (1, {"height": "1"}), (2, "'x.csv': expected ',' or ']' after record 1; the rest of the file is not read")]
+    assert read('[{"height": 1}, {"height": ]') == [
+        (1, {"height": "1"}), (2, "'x.csv': record 2 is not valid JSON (Expecting value); the rest of the file is not read")]
+
+
+def test_a_json_array_that_fails_at_once_is_refused():
+    assert refused('[{"height": ') == "'x.csv': record 1 is not valid JSON (Expecting value)"
+    assert refused("\x0c[{\"height\": 1}]") == "'x.csv': expected a JSON array"  # form feed: not JSON's space
+
+
+def test_a_json_record_longer_than_a_line_is_refused(monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 100)
+    text = '[{"name": "' + "n" * 200  # a string that never closes: more is read up to the bound, no further
+    assert refused(text) == "'x.csv': record 1 is not valid JSON or longer than 100 characters"
+    assert refused(text[:90]).startswith("'x.csv': record 1 is not valid JSON (Unterminated string")
+
+
+def test_an_empty_or_blank_file_is_refused():
+    for text in ("", "\n\n  \t\n"):
+        assert refused(text) == "'x.csv' is empty; expected CSV with a header line, JSON Lines or a JSON array"
+
+
+def test_leading_blank_lines_are_looked_past_without_losing_a_line():
+    assert read("\n" * 100 + '{"height": 1}\n') == [(101, {"height": "1"})]
+    assert read(" " * 5000 + '[{"height": 1}]') == [(1, {"height": "1"})]
+
+
+def test_peek_looks_ahead_only_as_far_as_it_needs():
+    stream = io.StringIO("height\n" + "1\n" * 10_000)
+    head = batch._peek(stream, "x.csv")
+    assert head == ("height\n" + "1\n" * 10_000)[:64] and stream.tell() == 64
+    stream = io.StringIO("\n" * 100 + "{}")
+    assert batch._peek(stream, "x.csv") == "\n" * 100 + "{}"
+
+
+def test_unreadable_streams_name_the_input_option():
+    closed = io.StringIO("height\n1\n")
+    closed.close()
+    with pytest.raises(InputError) as caught:
+        list(batch.read_records("x.csv", closed))
+    assert caught.value.option == "--input" and caught.value.message == "cannot read 'x.csv': I/O operation on closed file"
+    for data in (b"height\n" + b"1\n" * 10_000 + b"\xff\n",):  # later in the file
+        strict = io.TextIOWrapper(io.BytesIO(data), encoding="utf-8")
+        with pytest.raises(InputError) as caught:
+            list(batch.read_records("x.csv", strict))
+        assert caught.value.option == "--input" and caught.value.message == "'x.csv' is not UTF-8 text"
+
+
+def test_a_file_is_closed_after_reading_and_standard_input_is_not():
+    stream = io.StringIO("height\n1\n")
+    assert read_all(stream, "x.csv") and stream.closed
+    stream = io.StringIO("height\n1\n")
+    assert read_all(stream, "-") and not stream.closed
+
+
+def read_all(stream, source):
+    return list(batch.read_records(source, stream))
+
+
+def test_chain_reads_as_the_joined_text_would():
+    """_Chain(head, rest) puts back what was peeked: every read must match one stream of head + rest."""
+    calls = [("readline", -1), ("readline", 2), ("read", 3), ("readline", None), ("read", 0), ("readline", 5),
+             ("read", 7), ("readline", 1), ("read", -1), ("readline", -1), ("read", None)]
+    for head in ("", "ab", "ab\n", "a\nbc\nd", "abcdefgh", "\n\n", "abc\ndefghij\nk"):
+        for rest in ("", "xy\nz", "\nxyz\n", "uvwxyz\nq\n"):
+            for start in range(len(calls)):
+                for order in (calls[start:] + calls[:start], list(reversed(calls[start:] + calls[:start]))):
+                    chain, joined = batch._Chain(head, io.StringIO(rest)), io.StringIO(head + rest)
+                    for method, size in order:
+                        assert getattr(chain, method)(size) == getattr(joined, method)(size), (head, rest, order)
+    chain = batch._Chain("a", io.StringIO("b\n"))
+    assert chain.readable() and list(chain) == ["ab\n"]
+
+
+def test_open_source_reads_utf8_drops_the_bom_keeps_line_ends_and_marks_bad_bytes(tmp_path, monkeypatch):
+    data = b"\xef\xbb\xbfheight,lat\r\n1\xff,2\r\n3,4\r"
+    path = tmp_path / "x.csv"
+    path.write_bytes(data)
+    with batch.open_source(str(path)) as stream:
+        assert stream.read() == "height,lat\r\n1\udcff,2\r\n3,4\r"
+    monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(data), encoding="latin-1"))
+    stream = batch.open_source("-")
+    assert stream.read() == "height,lat\r\n1\udcff,2\r\n3,4\r"
+    plain = io.StringIO("height\n1\n")  # a standard input with no bytes under it is read as it is
+    monkeypatch.setattr("sys.stdin", plain)
+    assert batch.open_source("-") is plain
+
+
+def test_open_source_refusals_name_the_input_option(tmp_path, monkeypatch):
+    def message(source):
+        with pytest.raises(InputError) as caught:
+            batch.open_source(source)
+        assert caught.value.option == "--input"
+        return caught.value.message
+
+    missing = str(tmp_path / "nope.csv")
+    assert message(missing) == f"cannot read {missing!r}: No such file or directory"
+    assert message(str(tmp_path)) == f"cannot read {str(tmp_path)!r}: Is a directory"
+    monkeypatch.setattr("sys.stdin", None)
+    assert message("-") == "standard input is closed; give a file, or pipe the rows in"
+    closed = io.StringIO()
+    closed.close()
+    monkeypatch.setattr("sys.stdin", closed)
+    assert message("-") == "standard input is closed; give a file, or pipe the rows in"
+
+
+def test_printable_and_column_of():
+    assert batch._printable("height") == "height" and batch._printable("h\ud800") == "h\\ud800"
+    assert batch._column_of("--omega, --radius") == "omega, radius" and batch._column_of("--lat") == "lat"
