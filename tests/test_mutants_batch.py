@@ -267,7 +267,7 @@ def test_unreadable_streams_name_the_input_option():
     with pytest.raises(InputError) as caught:
         list(batch.read_records("x.csv", closed))
     assert caught.value.option == "--input" and caught.value.message == "cannot read 'x.csv': I/O operation on closed file"
-    for data in (b"height\n" + b"1\n" * 10_000 + b"\xff\n",):  # later in the file
+    for data in (b"height\n1\n" + b" " * 9000 + b"\n\xff\n",):  # later in the file (past the first decoded chunk)
         strict = io.TextIOWrapper(io.BytesIO(data), encoding="utf-8")
         with pytest.raises(InputError) as caught:
             list(batch.read_records("x.csv", strict))
@@ -335,3 +335,188 @@ def test_open_source_refusals_name_the_input_option(tmp_path, monkeypatch):
 def test_printable_and_column_of():
     assert batch._printable("height") == "height" and batch._printable("h\ud800") == "h\\ud800"
     assert batch._column_of("--omega, --radius") == "omega, radius" and batch._column_of("--lat") == "lat"
+
+
+# --- the batch: blocks, carried columns, columns refused, rows that fail alone ---
+
+FALL = fall_command.COMMAND
+FALL_OPTIONS = ", ".join(o.name for o in FALL.options)
+
+
+def no_texts(command, **given):
+    return {o.name: given.get(o.name) for o in command.options}
+
+
+def test_rows_stream_in_blocks_in_order_with_their_carried_cells_and_errors(tmp_path, monkeypatch):
+    monkeypatch.setattr(batch, "BLOCK", 2)
+    path = tmp_path / "drops.csv"
+    path.write_text("height,lat,name\n100,45,a\n-5,45,b\n200,,c\n50,-30,d\n75,10,e\n", encoding="utf-8")
+    blocks = list(batch.reports(FALL, no_texts(FALL, lat="20"), str(path)))
+    # a block is BLOCK rows, good or bad, as they come: memory stays flat however long the file
+    assert [(b.count, [e.row for e in b.errors]) for b in blocks] == [(1, [2]), (2, []), (1, [])]
+    assert [b.carried for b in blocks] == [{1: {"name": "a"}, 2: {"name": "b"}}, {3: {"name": "c"}, 4: {"name": "d"}},
+                                           {5: {"name": "e"}}]
+    assert all(b.batch and b.carried_names == ["name"] for b in blocks)
+    assert blocks[0].errors[0].column == "height" and "out of range" in blocks[0].errors[0].message
+    result = runner.invoke(app, ["fall", "--input", str(path), "--lat", "20", "--json"])
+    rows = [json.loads(line) for line in result.stdout.splitlines()]
+    assert result.exit_code == 1 and [r["row"] for r in rows] == [1, 2, 3, 4, 5]
+    assert [r["name"] for r in rows] == ["a", "b", "c", "d", "e"]
+    for r, (h, lat) in zip([rows[0]] + rows[2:], [(100, 45), (200, 20), (50, -30), (75, 10)]):
+        assert (r["height_m"], r["latitude_deg"]) == (h, lat)  # an empty cell takes the command line's value
+        assert r["east_exact_m"] == pytest.approx(fall.fall_from_rest(float(h), float(lat)).east_exact_m, rel=1e-14)
+    # the same as CSV: the carried column once, before the keys
+    table = runner.invoke(app, ["fall", "--input", str(path), "--lat", "20", "--csv"]).stdout.splitlines()
+    header = table[0].split(",")
+    assert header[:3] == ["row", "name", "height_m"] and header.count("name") == 1 and len(table) == 6
+
+
+def test_a_block_of_only_errors_and_a_last_short_block_are_written(tmp_path, monkeypatch):
+    monkeypatch.setattr(batch, "BLOCK", 2)
+    path = tmp_path / "x.csv"
+    path.write_text("height,lat\n0,45\nabc,45\n10,45\n", encoding="utf-8")
+    blocks = list(batch.reports(FALL, no_texts(FALL), str(path)))
+    assert [(b.count, [e.row for e in b.errors]) for b in blocks] == [(0, [1, 2]), (1, [])]
+    path.write_text("height,lat\n10,45\n20,45\n30,45\n", encoding="utf-8")
+    assert [b.count for b in batch.reports(FALL, no_texts(FALL), str(path))] == [2, 1]
+
+
+def test_json_records_carry_their_own_keys_with_their_types(tmp_path):
+    path = tmp_path / "x.jsonl"
+    path.write_text('{"height": 100, "lat": 45, "tag": 7}\n{"height": 50, "lat": 10, "note": null, "tag": "x"}\n'
+                    '{"height": 20, "lat": 5}\n', encoding="utf-8")
+    (block,) = batch.reports(FALL, no_texts(FALL), str(path))
+    assert block.carried == {1: {"tag": 7}, 2: {"note": None, "tag": "x"}}
+    assert block.carried_names == ["tag", "note"] and block.count == 3 and block.errors == []
+
+
+@pytest.mark.parametrize("header, message", [
+    ("height,row", "column 'row' is a name the output uses itself; rename it (e.g. 'input_row') to carry it through"),
+    ("height,east_exact_m", "column 'east_exact_m' is a name the output uses itself; rename it (e.g. "
+                            "'input_east_exact_m') to carry it through"),
+    ("heigth,lat", f"unknown column 'heigth' (did you mean 'height'?); this command's columns are {FALL_OPTIONS}; "
+                   "other columns are carried through"),
+    ("height,LAT", f"unknown column 'LAT' (did you mean 'lat'?); this command's columns are {FALL_OPTIONS}; "
+                   "other columns are carried through"),
+])
+def test_columns_that_cannot_be_carried_refuse_the_file_before_any_row(tmp_path, header, message):
+    result, rows = batch_json(tmp_path, "fall", header + "\n100,45\n")
+    assert result.exit_code == 2 and rows == [] and result.stderr.strip().endswith("--input: " + message)
+
+
+def test_columns_far_from_any_option_are_carried(tmp_path):
+    # difflib ratios 0.67 and 0.71 to 'g' and 'omega': under the 0.75 a misspelling needs
+    result, rows = batch_json(tmp_path, "fall", "height,lat,g2,omega_ref\n100,45,3,x\n")
+    assert result.exit_code == 0, result.stderr
+    assert rows[0]["g2"] == "3" and rows[0]["omega_ref"] == "x"
+
+
+def test_a_header_naming_no_option_is_refused_listing_its_columns(tmp_path):
+    path = tmp_path / "x.csv"
+    tail = f"its columns are {FALL_OPTIONS}; other columns are carried through"
+    for names, shown in ((["name", "label"], "'name', 'label'"),
+                         ([f"c{i}" for i in range(8)], ", ".join(f"'c{i}'" for i in range(8))),
+                         ([f"c{i}" for i in range(9)], ", ".join(f"'c{i}'" for i in range(8)) + ", …")):
+        path.write_text(",".join(names) + "\n" + ",".join("1" for _ in names) + "\n", encoding="utf-8")
+        result = runner.invoke(app, ["fall", "--input", str(path), "--json"])
+        assert result.exit_code == 2 and result.stdout == ""
+        assert f"--input: {str(path)!r}: no column names an option of 'fall' (the columns are {shown}); {tail}" in result.stderr
+
+
+def test_json_record_problems_are_error_records_naming_their_column(tmp_path):
+    lines = [{"speed": 100, "angle": 45, "distance": 100}, {"speed": 100}, {"name": 1}, {"heigth": 1},
+             {"row": 3, "speed": 1, "angle": 3}, {"speed": 100, "angle": 45, "lat": 10, "name": "ok"}]
+    result, rows = batch_json(tmp_path, "launch", "\n".join(json.dumps(x) for x in lines) + "\n", name="x.jsonl")
+    options = ", ".join(o.name for o in launch_options())
+    assert result.exit_code == 1 and [r["row"] for r in rows] == [1, 2, 3, 4, 5, 6]
+    assert (rows[0]["column"], rows[0]["error"]) == (
+        "angle, distance", "give the elevation --angle or the --distance to solve it for, not both")
+    assert rows[1]["column"] == "angle" and rows[1]["error"].startswith("missing: give the elevation --angle")
+    assert (rows[2]["column"], rows[2]["error"]) == (
+        None, f"names no option of 'launch'; its keys are {options}; other keys are carried through")
+    assert (rows[3]["column"], rows[3]["error"]) == (
+        "heigth", f"unknown column 'heigth' (did you mean 'height'?); this command's columns are {options}; "
+                  "other columns are carried through")
+    assert (rows[4]["column"], rows[4]["error"]) == (
+        "row", "column 'row' is a name the output uses itself; rename it (e.g. 'input_row') to carry it through")
+    assert rows[5]["name"] == "ok" and "error" not in rows[5]
+    assert rows[5]["right_exact_m"] == pytest.approx(launch.launch(100.0, 45.0, 10.0).right_exact_m, rel=1e-13)
+
+
+def launch_options():
+    from rotframe.commands import launch as launch_command
+
+    return launch_command.COMMAND.options
+
+
+@pytest.mark.parametrize("args", [("--lat", "10,20", "--g", "9,10"), ("--lat", "0:10:5"), ("--g", "9.8", "--lat", "10,20")])
+def test_a_sweep_on_the_command_line_is_refused_with_input_naming_it(tmp_path, args):
+    result, rows = batch_json(tmp_path, "fall", "height\n1\n", *args)
+    assert result.exit_code == 2 and rows == []
+    assert "--lat: a sweep cannot be combined with --input; put the cases in the file" in result.stderr
+
+
+def test_a_vector_option_with_commas_is_one_value_not_a_sweep(tmp_path):
+    result, rows = batch_json(tmp_path, "forces", "lat,mass\n45,2\n-30,1\n", "--velocity", "0,100,0")
+    assert result.exit_code == 0 and [r["row"] for r in rows] == [1, 2]
+
+
+def test_a_bad_option_on_the_command_line_is_refused_before_the_file_is_read(tmp_path):
+    result = runner.invoke(app, ["fall", "--input", str(tmp_path / "nope.csv"), "--lat", "95", "--json"])
+    assert result.exit_code == 2 and "--lat" in result.stderr and "cannot read" not in result.stderr
+
+
+def test_a_list_in_a_row_names_its_first_option(tmp_path):
+    result, rows = batch_json(tmp_path, "fall", 'height,lat,name\n"10,20","1,2",x\n30,45,y\n')
+    assert result.exit_code == 1
+    assert rows[0] == {"command": "fall", "row": 1, "name": "x", "column": "height",
+                       "error": "a list or grid in a row; give one case per row"}
+    assert rows[1]["height_m"] == 30.0
+
+
+def test_rows_the_core_refuses_fail_alone_and_the_others_are_computed(tmp_path):
+    from rotframe.core import plumb
+
+    result, rows = batch_json(tmp_path, "plumb", "lat,omega\n45,7.292115e-5\n45,0.01\n30,\n45,0.02\n10,\n")
+    assert result.exit_code == 1 and [r["row"] for r in rows] == [1, 2, 3, 4, 5]
+    for bad in (rows[1], rows[3]):
+        assert bad["column"] == "omega, radius, g" and bad["error"].startswith("together they must be such that")
+    for good, lat in zip((rows[0], rows[2], rows[4]), (45.0, 30.0, 10.0)):
+        assert good["deviation_exact_arcsec"] == pytest.approx(plumb.plumb(lat).deviation_exact_arcsec, rel=1e-13)
+    result, rows = batch_json(tmp_path, "plumb", "lat,omega\n45,0.01\n")  # a block of one bad row
+    assert [(r["row"], r["column"]) for r in rows] == [(1, "omega, radius, g")]
+
+
+def test_vector_cells_per_row(tmp_path):
+    from rotframe.core import forces
+
+    result, rows = batch_json(tmp_path, "forces", 'lat,velocity,mass\n45,"0,100,0",2\n-30,"10,0,-5",1\n45,"0,1",2\n')
+    assert rows[0]["coriolis_up_m_s2"] == pytest.approx(forces.earth_fictitious(45.0, (0.0, 100.0, 0.0)).coriolis[2])
+    assert rows[1]["coriolis_east_m_s2"] == pytest.approx(forces.earth_fictitious(-30.0, (10.0, 0.0, -5.0)).coriolis[1],
+                                                          rel=1e-14)
+    assert rows[2]["column"] == "velocity" and rows[2]["error"].startswith("'0,1': expected three components")
+
+
+def test_each_distinct_cell_text_is_parsed_once_within_a_bounded_cache(tmp_path, monkeypatch):
+    from rotframe import declare
+
+    seen = []
+    parse = declare.Option.parse
+
+    def counting(self, text):
+        seen.append((self.name, text))
+        return parse(self, text)
+
+    monkeypatch.setattr(declare.Option, "parse", counting)
+    path = tmp_path / "x.csv"
+    path.write_text("height,lat\n" + "".join(f"{h},45N\n" for h in (10, 20, 20, 10, 0, 0)), encoding="utf-8")
+    (block,) = batch.reports(FALL, no_texts(FALL), str(path))
+    assert block.count == 4 and [(e.row, e.column) for e in block.errors] == [(5, "height"), (6, "height")]
+    assert block.errors[0].message == block.errors[1].message  # the cached refusal is the same refusal
+    file_cells = [("height", "10"), ("lat", "45N"), ("height", "20"), ("height", "0")]
+    assert [s for s in seen if s[0] in ("height", "lat")] == file_cells  # not the other options' defaults
+    seen.clear()
+    monkeypatch.setattr(batch._RowParser, "CACHE", 2)  # full: the rest is parsed each time, and still right
+    (block,) = batch.reports(FALL, no_texts(FALL), str(path))
+    assert block.count == 4 and len(block.errors) == 2
+    assert [s for s in seen if s[0] in ("height", "lat")] == file_cells[:3] + [("height", "20"), ("height", "0")] * 1 + [("height", "0")]
