@@ -141,7 +141,7 @@ def test_csv_header_problems_refuse_the_file():
     assert refused("h\udcffeight,lat\n1,2\n") == "'x.csv': the header line is not UTF-8 text (byte 0xff at character 2)"
     for header in ("height,height\n", "height,,lat\n", "height, height \n"):
         assert refused(header + "1,2,3\n") == "'x.csv': the header line needs distinct, non-empty column names"
-    assert refused("height," + "x" * (batch.MAX_CELL + 1) + "\n").startswith(
+    assert refused("height," + "x" * 200_000 + "\n").startswith(  # beyond csv's own default limit too
         "'x.csv': cannot read the header line (field larger than field limit")
 
 
@@ -151,6 +151,7 @@ def test_csv_cells_that_were_not_utf8_name_their_column_and_cell_counts_are_chec
                        (2, "is not UTF-8 text (byte 0xff at character 1)"),  # a cell beyond the columns
                        (3, "has 1 cell for 2 columns"), (4, "has 3 cells for 2 columns"),
                        (5, ("height", "is not UTF-8 text (byte 0xff at character 1)"))]
+    assert read("height\n1,2\n")[1:] == [(1, "has 2 cells for 1 columns")]
     assert isinstance(got[1][1], batch._CellError) and not isinstance(got[2][1], batch._CellError)
 
 
@@ -169,6 +170,10 @@ def test_a_stray_quote_does_not_swallow_the_lines_after_it():
     assert got[1:] == [(1, UNCLOSED + "; the 3 lines after it are read one by one"),
                        (3, {"height": "3", "lat": "4"}), (4, UNCLOSED)]
     # the record swallowed a line and had the right cell count, but is not well-formed: "a"b
+    # the count is wrong, though the lines read strictly make a record: 1,"2 / 3",4 is three cells
+    got = read('height,lat\n1,"2\n3",4\n5,6\n')
+    assert got[1][1].startswith(UNCLOSED + "; the 1 line after it ") and got[2:] == [
+        (2, {"height": '3"', "lat": "4"}), (3, {"height": "5", "lat": "6"})]
     got = read('height,lat\n"a"b,"2\n3,4\n')
     assert got[1][0] == 1 and got[1][1].startswith(UNCLOSED) and got[2] == (2, {"height": "3", "lat": "4"})
     # the file ends inside the quote, on a last line without a line end
@@ -520,3 +525,68 @@ def test_each_distinct_cell_text_is_parsed_once_within_a_bounded_cache(tmp_path,
     (block,) = batch.reports(FALL, no_texts(FALL), str(path))
     assert block.count == 4 and len(block.errors) == 2
     assert [s for s in seen if s[0] in ("height", "lat")] == file_cells[:3] + [("height", "20"), ("height", "0")] * 1 + [("height", "0")]
+
+
+def test_a_line_that_never_ends_after_some_rows_ends_the_batch_with_an_error_record(monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 10)
+    monkeypatch.setattr(batch, "MAX_SKIP", 100)
+    tail = "runs on for more than 100 characters without ending; expected CSV, JSON Lines or a JSON array; " \
+           "the rest of the file is not read"
+    assert read('{"h":1}\n' + "x" * 1000) == [(1, {"h": "1"}), (2, f"'x.csv': line 2 {tail}")]
+    assert read("height,lat\n1,2\n" + "x" * 1000)[1:] == [(1, {"height": "1", "lat": "2"}), (2, f"'x.csv': line 3 {tail}")]
+
+
+def test_a_multi_line_record_up_to_the_line_limit_is_read(monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 10)
+    monkeypatch.setattr(batch, "MAX_SKIP", 100)
+    # 10 characters read before the quoted cell goes on: not past the limit yet
+    assert read('height,lat\n1,"xxxxxx\nyy"\n3,4\n')[1:] == [(1, {"height": "1", "lat": "xxxxxx\nyy"}),
+                                                          (3, {"height": "3", "lat": "4"})]
+    got = read('height,lat\n1,"xxxxxxx\nyy"\n3,4\n')  # 11: cut
+    assert got[1][1].startswith("a quoted cell runs on for more than 10 characters")
+
+
+def test_a_cell_beyond_the_csv_field_limit_fails_its_row_only():
+    got = read("height,lat\n1," + "x" * (batch.MAX_CELL + 10) + "\n2,3\n")
+    assert got[1] == (1, f"cannot read this line as CSV (field larger than field limit ({batch.MAX_CELL}))")
+    assert got[2] == (2, {"height": "2", "lat": "3"})
+
+
+def test_a_json_line_whose_string_held_bytes_that_were_not_utf8_says_so():
+    assert read('{"height": "1\udcff"}\n') == [(1, ("height", "is not UTF-8 text (byte 0xff at character 2)"))]
+
+
+def test_rows_giving_different_options_are_computed_apart(tmp_path):
+    """Rows of one variant grouped by the options they give: --lofted picks the high elevation."""
+    import math
+
+    lines = ['{"speed": 100, "distance": 500, "lat": 45}', '{"speed": 100, "distance": 500, "lofted": "yes", "lat": 45}',
+             '{"speed": 100, "angle": 45, "heigth": 1}']
+    result, rows = batch_json(tmp_path, "launch", "\n".join(lines) + "\n", name="x.jsonl")
+    low = math.degrees(0.5 * math.asin(500 * 9.80665 / 100**2))  # flat, still Earth: sin 2θ = R g / v²
+    assert rows[0]["angle_deg"] == pytest.approx(low, rel=1e-3)
+    assert rows[1]["angle_deg"] == pytest.approx(90 - low, rel=1e-3)
+    assert rows[2]["column"] == "heigth"  # a bad key after good ones is found too
+
+
+def test_a_block_with_bad_rows_is_computed_in_few_vectorized_calls(tmp_path, monkeypatch):
+    from rotframe import evaluate
+
+    calls = []
+    compute = evaluate.compute_group
+
+    def counting(*args, **kwargs):
+        calls.append(args[4])
+        return compute(*args, **kwargs)
+
+    monkeypatch.setattr(evaluate, "compute_group", counting)
+    result, rows = batch_json(tmp_path, "plumb", "lat,omega\n45,7.292115e-5\n45,0.01\n30,\n45,0.02\n10,\n")
+    assert [r["row"] for r in rows if "error" in r] == [2, 4]
+    assert calls == [5, 4, 3]  # the core names the first bad row; it is set apart and the rest recomputed
+
+
+def test_a_file_of_one_over_long_line_is_refused_not_a_traceback(tmp_path, monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 10)
+    monkeypatch.setattr(batch, "MAX_SKIP", 100)
+    result, rows = batch_json(tmp_path, "fall", "x" * 30)
+    assert result.exit_code == 2 and rows == [] and "--input" in result.stderr and "Traceback" not in result.stderr
