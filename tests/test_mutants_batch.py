@@ -590,3 +590,18 @@ def test_a_file_of_one_over_long_line_is_refused_not_a_traceback(tmp_path, monke
     monkeypatch.setattr(batch, "MAX_SKIP", 100)
     result, rows = batch_json(tmp_path, "fall", "x" * 30)
     assert result.exit_code == 2 and rows == [] and "--input" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_each_line_a_cut_record_took_is_read_on_its_own(monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 10)
+    monkeypatch.setattr(batch, "MAX_SKIP", 100)
+    # ""x"" keeps the quote open inside the cell (escaped quotes) but alone does not close: the line after it
+    # is still read
+    got = read('height,lat\n1,"\n""x""\nzz\n3,4\n')
+    assert got[1:] == [(1, "a quoted cell runs on for more than 10 characters; the 2 lines after it are read one by one"),
+                       (2, UNCLOSED), (3, "has 1 cell for 2 columns"), (4, {"height": "3", "lat": "4"})]
+
+
+def test_the_lines_after_a_stray_quote_are_read_with_the_files_separator():
+    got = read('height;lat\n1;"2\n3;4\n5;6\n')
+    assert got[1][1].startswith(UNCLOSED) and got[2:] == [(2, {"height": "3", "lat": "4"}), (3, {"height": "5", "lat": "6"})]
