@@ -583,6 +583,9 @@ def test_a_block_with_bad_rows_is_computed_in_few_vectorized_calls(tmp_path, mon
     result, rows = batch_json(tmp_path, "plumb", "lat,omega\n45,7.292115e-5\n45,0.01\n30,\n45,0.02\n10,\n")
     assert [r["row"] for r in rows if "error" in r] == [2, 4]
     assert calls == [5, 4, 3]  # the core names the first bad row; it is set apart and the rest recomputed
+    calls.clear()
+    result, rows = batch_json(tmp_path, "plumb", "lat,omega\n45,0.01\n30,\n")
+    assert [r["row"] for r in rows if "error" in r] == [1] and calls == [2, 1]
 
 
 def test_a_file_of_one_over_long_line_is_refused_not_a_traceback(tmp_path, monkeypatch):
