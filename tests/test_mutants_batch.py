@@ -221,7 +221,7 @@ def test_json_lines_are_numbered_by_line():
 
 def test_json_arrays_are_numbered_by_position_and_read_in_pieces():
     assert read('  [ {"height": 1} ,\n {"height": 2.5} ]  ') == [(1, {"height": "1"}), (2, {"height": "2.5"})]
-    assert read("[]") == [] and read("[ \n ]") == []
+    assert read("[]") == [] and read("[ \n ]") == [] and read("[ ]  \n") == []
     # far more than one read's worth (64 KiB) of space before a record, and a record across reads
     text = "[" + " " * 70_000 + '{"height": 1}, {"name": "' + "n" * 60_000 + '", "height": 2}]'
     got = read(text)
@@ -608,3 +608,31 @@ def test_each_line_a_cut_record_took_is_read_on_its_own(monkeypatch):
 def test_the_lines_after_a_stray_quote_are_read_with_the_files_separator():
     got = read('height;lat\n1;"2\n3;4\n5;6\n')
     assert got[1][1].startswith(UNCLOSED) and got[2:] == [(2, {"height": "3", "lat": "4"}), (3, {"height": "5", "lat": "6"})]
+
+
+def test_a_json_array_streams_its_records_without_reading_the_whole_file():
+    text = "[" + ", ".join(['{"height": 1}'] * 80_000) + "]"  # about 1.2 MB
+    stream = io.StringIO(text)
+    records = batch.read_records("x.json", stream)
+    assert next(records) == (1, {"height": "1"})
+    assert stream.tell() < 200_000  # a piece of the file, not all of it
+    assert sum(1 for _ in records) == 80_000 - 1
+
+
+def test_records_across_the_pieces_of_a_json_array_are_bounded_each_not_together(monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 100)  # each record at most 100 characters; the file is ~90 000
+    got = read("[" + ", ".join(['{"height": 1}'] * 6000) + "]")
+    assert len(got) == 6000 and got[-1] == (6000, {"height": "1"})
+
+
+def test_json_arrays_written_tight_or_deep_or_with_bytes_not_utf8():
+    assert read('[{"height":1},{"height":2}]') == [(1, {"height": "1"}), (2, {"height": "2"})]
+    assert read('[{"height": "1\udcff"}]') == [(1, ("height", "is not UTF-8 text (byte 0xff at character 2)"))]
+    assert refused("[" * 100_000).startswith("'x.csv': record 1 is not valid JSON (maximum recursion depth exceeded")
+
+
+def test_a_json_record_cut_by_a_piece_exactly_at_the_bound_is_read_on(monkeypatch):
+    monkeypatch.setattr(batch, "MAX_LINE", 100)
+    # the first piece (64 KiB) ends 100 characters into the record: not beyond the bound, so more is read
+    text = "[" + " " * (65536 - 1 - 100) + '{"name": "' + "n" * 150 + '"}]'
+    assert read(text) == [(1, {"name": "n" * 150})]
