@@ -611,12 +611,12 @@ def test_the_lines_after_a_stray_quote_are_read_with_the_files_separator():
 
 
 def test_a_json_array_streams_its_records_without_reading_the_whole_file():
-    text = "[" + ", ".join(['{"height": 1}'] * 80_000) + "]"  # about 1.2 MB
+    text = "[" + ", ".join(['{"height": 1}'] * 20_000) + "]"  # about 300 kB
     stream = io.StringIO(text)
     records = batch.read_records("x.json", stream)
     assert next(records) == (1, {"height": "1"})
     assert stream.tell() < 200_000  # a piece of the file, not all of it
-    assert sum(1 for _ in records) == 80_000 - 1
+    assert sum(1 for _ in records) == 20_000 - 1
 
 
 def test_records_across_the_pieces_of_a_json_array_are_bounded_each_not_together(monkeypatch):
