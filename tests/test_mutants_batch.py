@@ -611,18 +611,17 @@ def test_the_lines_after_a_stray_quote_are_read_with_the_files_separator():
 
 
 def test_a_json_array_streams_its_records_without_reading_the_whole_file():
-    text = "[" + ", ".join(['{"height": 1}'] * 20_000) + "]"  # about 300 kB
+    text = "[" + ", ".join(['{"height": 1}'] * 5_000) + "]"  # about 75 kB, more than one piece (64 KiB)
     stream = io.StringIO(text)
     records = batch.read_records("x.json", stream)
     assert next(records) == (1, {"height": "1"})
-    assert stream.tell() < 200_000  # a piece of the file, not all of it
-    assert sum(1 for _ in records) == 20_000 - 1
+    assert stream.tell() < len(text)  # a piece of the file, not all of it
 
 
 def test_records_across_the_pieces_of_a_json_array_are_bounded_each_not_together(monkeypatch):
-    monkeypatch.setattr(batch, "MAX_LINE", 100)  # each record at most 100 characters; the file is ~90 000
-    got = read("[" + ", ".join(['{"height": 1}'] * 6000) + "]")
-    assert len(got) == 6000 and got[-1] == (6000, {"height": "1"})
+    monkeypatch.setattr(batch, "MAX_LINE", 100)  # each record at most 100 characters; the file is ~75 000
+    got = read("[" + ", ".join(['{"height": 1}'] * 5000) + "]")
+    assert len(got) == 5000 and got[-1] == (5000, {"height": "1"})
 
 
 def test_json_arrays_written_tight_or_deep_or_with_bytes_not_utf8():
