@@ -384,6 +384,9 @@ def test_a_block_of_only_errors_and_a_last_short_block_are_written(tmp_path, mon
     assert [(b.count, [e.row for e in b.errors]) for b in blocks] == [(0, [1, 2]), (1, [])]
     path.write_text("height,lat\n10,45\n20,45\n30,45\n", encoding="utf-8")
     assert [b.count for b in batch.reports(FALL, no_texts(FALL), str(path))] == [2, 1]
+    path.write_text("height,lat\n1\n2\n10,45\n20,45\n", encoding="utf-8")  # rows the reader itself refuses count too
+    blocks = list(batch.reports(FALL, no_texts(FALL), str(path)))
+    assert [(b.count, [e.row for e in b.errors]) for b in blocks] == [(0, [1, 2]), (2, [])]
 
 
 def test_json_records_carry_their_own_keys_with_their_types(tmp_path):
