@@ -1,0 +1,88 @@
+"""Tests written to kill mutants of core/sphere.py that survived issue 22's mutation run
+(docs/mutation.md, docs/mutation-sphere.md): Kepler's equation solved in few steps and to
+rounding, small bodies, the landing and apex searches' limits and error fields.
+References are independent: DOP853 flights and the mpmath Earth of tests/reference_sphere.py,
+or closed forms."""
+
+import math
+
+import numpy as np
+import pytest
+
+import reference_sphere as ref
+from rotframe.core import sphere
+
+
+@pytest.fixture
+def kepler_evaluations(monkeypatch):
+    """Counts the evaluations of the universal Kepler equation t(χ) (the solver's work)."""
+    count = [0]
+    original = sphere._Problem.time_at
+
+    def counting(self, chi):
+        count[0] += 1
+        return original(self, chi)
+
+    monkeypatch.setattr(sphere._Problem, "time_at", counting)
+    return count
+
+
+class TestSphereKeplerSolve:
+    """state_at finds χ(t) by a safeguarded Newton iteration: a handful of evaluations of
+    t(χ) for a drop, a throw, an orbit and an escape alike, and t = 0 at once."""
+
+    CASES = [  # t, position, velocity, latitude, g, ω, R, most evaluations of t(χ)
+        (0.3, (0.0, 0.0, 1.0), (0.0, 0.0, 0.0), 45.0, 9.81, 7.292115e-5, 6.371e6, 10),
+        (0.0, (0.0, 0.0, 1.0), (0.0, 0.0, 0.0), 45.0, 9.81, 7.292115e-5, 6.371e6, 5),
+        (10.0, (0.0, 0.0, 0.0), (0.0, 0.0, 50.0), -45.0, 9.81, 7.292115e-5, 6.371e6, 10),
+        (3000.0, (0.0, 0.0, 0.0), (7900.0, 0.0, 0.0), 0.0, 9.81, 7.292115e-5, 6.371e6, 12),
+        (3000.0, (0.0, 0.0, 0.0), (0.0, 0.0, 12000.0), 90.0, 9.81, 7.292115e-5, 6.371e6, 14),
+        (10.0, (0.0, 0.0, 0.0), (0.0, 0.0, 0.05), 30.0, 0.01, 0.0, 1000.0, 10),
+    ]
+
+    @pytest.mark.parametrize("t, r0, v0, lat, g, w, radius, most", CASES)
+    def test_few_evaluations_of_keplers_equation(self, kepler_evaluations, t, r0, v0, lat, g, w, radius, most):
+        sphere.state_at(t, r0, v0, lat, g, w, radius)
+        assert kepler_evaluations[0] <= most
+        kepler_evaluations[0] = 0
+        sphere.state_at(np.array([0.0, t, 2.0 * t]), r0, v0, lat, g, w, radius)
+        assert kepler_evaluations[0] <= most + 4
+
+    def test_a_small_planet_whose_anomaly_grows_slower_than_time(self):
+        # dχ/dt = √GM/|D| ≈ √g₀ = 0.1 here: χ(t) < t, unlike on the Earth (√g ≈ 3.1).
+        r0, v0, lat, g, w, radius = [0.0, 0.0, 0.5], [0.02, 0.0, 0.05], 30.0, 0.01, 0.0, 1000.0
+        flight = ref.fly(r0, v0, lat, g, w, radius=radius)
+        for t in (0.25 * flight.landing.time, flight.landing.time):
+            r, v = sphere.state_at(t, tuple(r0), tuple(v0), lat, g, w, radius)
+            want = flight.position(t)
+            assert np.all(np.abs(np.array(r) - want) <= 1e-9 * np.abs(want) + 1e-12)
+        assert np.all(np.abs(np.array(v) - flight.landing.velocity) <= 1e-9 * np.abs(flight.landing.velocity))
+
+    def test_the_smallest_positive_time_gives_the_start(self):
+        # √GM·t/ρ₀ underflows to 0 at t = 5e-324 s when √g₀ < ½: the bracket must still grow
+        # upward from there (t(χ) < 0 for χ < 0).
+        r, v = sphere.state_at(5e-324, (0.0, 0.0, 0.0), (0.0, 0.0, 0.05), 30.0, 0.01, 0.0, 1000.0)
+        assert r == (0.0, 0.0, 0.0) and v == pytest.approx((0.0, 0.0, 0.05), rel=1e-15)
+
+    def test_a_first_residual_of_exactly_one_second_is_not_taken_for_zero(self):
+        # Times of a 3 km/s throw where the first iterate χ = √GM t/ρ₀ misses t by exactly 1 s
+        # (found by scanning the floats next to the crossing): only diff == 0 ends the search.
+        r0, v0, lat, g, w, radius = (0.0, 0.0, 0.0), (0.0, 0.0, 3000.0), 45.0, 9.81, 7.292115e-5, 6.371e6
+        problem = sphere._Inputs(r0, v0, lat, g, w, radius).problem()
+
+        def first_residual(t):
+            return problem.time_at(problem.sqrt_mu * t / problem.rho0)[0] - t
+
+        lo, hi = 1.0, 600.0
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if first_residual(mid) < 1.0 else (lo, mid)
+        times = [t for t in (lo + k * math.ulp(lo) for k in range(-2000, 2000)) if first_residual(t) == 1.0]
+        assert times, "no float time with a residual of exactly 1 s near the crossing"
+        flight = ref.fly(list(r0), list(v0), lat, g, w, radius=radius)
+        t = times[0]
+        r, v = sphere.state_at(t, r0, v0, lat, g, w, radius)
+        want = flight.position(t)
+        assert np.all(np.abs(np.array(r) - want) <= 1e-9 * np.abs(want) + 1e-9)
+        want_v = np.array(v0) - np.array([0.0, 0.0, g * t]) + flight.solution.sol(t)[3:]
+        assert np.all(np.abs(np.array(v) - want_v) <= 1e-9 * np.abs(want_v) + 1e-9)
