@@ -202,9 +202,11 @@ def _solve_g0(xp, s, c, g, k):
     if _largest(xp, kg) <= 1e-2:
         u = u + newton(u)[1]
         return u + newton(u)[1]
-    # g₀ − k ≈ g c: below the rounding of k the site is at break-up to the
-    # precision of the arithmetic; g₀ = k there fails the check ω²R < g₀.
-    unresolved = g * c <= 8 * EPS * k
+    # For g < k the root is g₀ ≈ k + g c: below the rounding of k the site is at
+    # break-up to the precision of the arithmetic; g₀ = k there fails the check
+    # ω²R < g₀. (For g ≥ k the root lies above g, well clear of k, however small
+    # c is: a site a hair from the pole of a fast-spinning planet is fine.)
+    unresolved = (g * c <= 8 * EPS * k) & (g < k)
     if xp is ScalarMath and unresolved:
         return k
     c = xp.where(unresolved, 1.0, c)

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import reference_sphere as ref
-from rotframe.core import sphere
+from rotframe.core import InvalidInput, sphere
 
 
 @pytest.fixture
@@ -86,3 +86,32 @@ class TestSphereKeplerSolve:
         assert np.all(np.abs(np.array(r) - want) <= 1e-9 * np.abs(want) + 1e-9)
         want_v = np.array(v0) - np.array([0.0, 0.0, g * t]) + flight.solution.sol(t)[3:]
         assert np.all(np.abs(np.array(v) - want_v) <= 1e-9 * np.abs(want_v) + 1e-9)
+
+
+class TestSphereSiteNearThePole:
+    """A hair from the pole of a fast-spinning planet (k/g = 0.24, cos λ ≈ 2e-16): g c lies
+    below the rounding of k, but g > k puts g₀ near g, far from the break-up root g₀ ≈ k + g c."""
+
+    LAT, G, W = 89.99999999999999, 3.7, 3e-3
+
+    def test_the_site_is_computed_not_refused(self):
+        e = ref.earth(self.LAT, self.G, self.W, 1e5)
+        for lat in (self.LAT, np.array([self.LAT, 45.0])):
+            site = sphere.site(lat, self.G, self.W, 1e5)
+            gm, g0, tilt = (np.ravel(v)[0] for v in (site.gm_m3_s2, site.g0_m_s2, site.tilt_rad))
+            assert gm == pytest.approx(e.gm, rel=1e-14) and g0 == pytest.approx(self.G, rel=1e-14)
+            # cos λ itself is only known to ~1e-16 absolute here (λ in radians next to π/2).
+            assert abs(tilt - e.eps) <= 1e-16
+        drop = sphere.landing((0.0, 0.0, 100.0), (0.0, 0.0, 0.0), self.LAT, self.G, self.W, 1e5)
+        assert drop.status == sphere.LANDED
+        assert drop.time_s == pytest.approx(ref.fly([0.0, 0.0, 100.0], [0.0, 0.0, 0.0], self.LAT, self.G, self.W,
+                                                     radius=1e5).landing.time, rel=1e-10)
+
+    def test_below_break_up_it_is_still_refused(self):
+        # k = ω²R = 4.5 > g = 3.7: g₀ ≈ k + g c is k to the precision of the arithmetic.
+        for lat in (self.LAT, np.array([45.0, self.LAT])):
+            with pytest.raises(InvalidInput) as info:
+                sphere.site(lat, self.G, self.W, 5e5)
+            assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
+            assert info.value.value == (self.W, 5e5, self.G, self.LAT)
+
