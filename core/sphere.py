@@ -771,12 +771,18 @@ def _start_ok(problem, kind):
     return (zeta0 > 0) | ((zeta0 == 0) & (problem.start(kind).zeta1 > 0))
 
 
+def _check_upward(problem, offset, shape):
+    """An apex needs v_z₀ > 0, with ``outside_ok`` too (a start below the ground is
+    a status, a start moving down is no question)."""
+    xp, vz = problem.xp, problem.v0[2]
+    if not xp.all(vz > 0):
+        _raise_first(xp, "velocity_m_s", (vz,), vz > 0, "upward (v_z > 0) to have an apex", offset, shape)
+
+
 def _check_start(problem, kind, offset, shape):
     xp = problem.xp
     if kind == "apex":
-        vz = problem.v0[2]
-        if not xp.all(vz > 0):
-            _raise_first(xp, "velocity_m_s", (vz,), vz > 0, "upward (v_z > 0) to have an apex", offset, shape)
+        _check_upward(problem, offset, shape)
     zeta0 = problem.zeta0
     if not xp.all(zeta0 >= 0):
         _raise_first(xp, "position_m", (problem.r0[2],), zeta0 >= 0, "on or above the level ground", offset, shape)
@@ -794,6 +800,8 @@ def _solve_part(problem, kind, outside_ok, offset, shape):
     if not outside_ok:
         _check_start(problem, kind, offset, shape)
         return _first_event(problem, kind, _MAX_STEPS)
+    if kind == "apex":
+        _check_upward(problem, offset, shape)
     ok = _start_ok(problem, kind)
     if xp is ScalarMath:
         return _first_event(problem, kind, _MAX_STEPS) if ok else (xp.nan, (xp.nan,) * 3, OUTSIDE)

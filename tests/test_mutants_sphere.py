@@ -115,3 +115,29 @@ class TestSphereSiteNearThePole:
             assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
             assert info.value.value == (self.W, 5e5, self.G, self.LAT)
 
+
+class TestSphereApexErrors:
+    """An apex needs an upward start: the error names velocity_m_s, its value and the case."""
+
+    @pytest.mark.parametrize("outside_ok", [False, True])
+    @pytest.mark.parametrize("vz", [0.0, -2.0])
+    def test_a_start_not_moving_up_has_no_apex(self, vz, outside_ok):
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, vz), 45.0, outside_ok=outside_ok)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == vz and info.value.index is None
+        assert info.value.accepted == "upward (v_z > 0) to have an apex"
+
+    def test_in_an_array_the_first_case_not_moving_up_is_named(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, np.array([[5.0, 3.0], [0.0, -1.0]])), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (1, 0)
+        # with outside_ok too: a start that is not upward is an error, not a status.
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, np.array([5.0, -1.0])), 45.0, outside_ok=True)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == -1.0 and info.value.index == (1,)
+
+    def test_with_outside_ok_a_start_below_the_ground_is_a_status(self):
+        top = sphere.apex((0.0, 0.0, np.array([10.0, -5.0])), (1.0, 0.0, 5.0), 45.0, outside_ok=True)
+        assert list(top.status) == [sphere.FOUND, sphere.OUTSIDE] and math.isnan(top.time_s[1])
+        flight = ref.fly([0.0, 0.0, 10.0], [1.0, 0.0, 5.0], 45.0, 9.80665, 7.292115e-5)
+        assert top.time_s[0] == pytest.approx(flight.apex.time, rel=1e-10)
