@@ -141,3 +141,30 @@ class TestSphereApexErrors:
         assert list(top.status) == [sphere.FOUND, sphere.OUTSIDE] and math.isnan(top.time_s[1])
         flight = ref.fly([0.0, 0.0, 10.0], [1.0, 0.0, 5.0], 45.0, 9.80665, 7.292115e-5)
         assert top.time_s[0] == pytest.approx(flight.apex.time, rel=1e-10)
+
+
+class TestSphereChunks:
+    """Above 2 × 16384 cases the cases are solved in chunks; an error in a later chunk still
+    names the first bad case, by its index in the caller's shape (and its value)."""
+
+    def test_a_start_below_the_ground_in_a_later_chunk(self):
+        z = np.full((200, 200), 10.0)
+        z[150, 7], z[180, 0] = -1.0, -2.0  # flat indices 30007 and 36000: chunks 2 and 3
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, z), (0.0, 0.0, 0.0), 45.0)
+        assert info.value.parameter == "position_m" and info.value.value == -1.0 and info.value.index == (150, 7)
+
+    def test_a_rotation_too_fast_in_a_later_chunk(self):
+        w = np.zeros((200, 200))
+        w[170, 3], w[190, 9] = 3e-3, 4e-3  # ω²R = 4.5 and 8 > g₀ = g = 3.7 at the pole
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, 10.0), (0.0, 0.0, 0.0), 90.0, 3.7, w, 5e5)
+        assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
+        assert info.value.value == (3e-3, 5e5, 3.7, 90.0) and info.value.index == (170, 3)
+
+    def test_a_start_not_moving_up_in_a_later_chunk_has_no_apex(self):
+        vz = np.full(40000, 5.0)
+        vz[[20000, 30000]] = 0.0, -1.0
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, vz), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (20000,)
