@@ -129,7 +129,7 @@ class TestSphereApexErrors:
 
     def test_in_an_array_the_first_case_not_moving_up_is_named(self):
         with pytest.raises(InvalidInput) as info:
-            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, np.array([[5.0, 3.0], [0.0, -1.0]])), 45.0)
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, np.array([[5.0, 0.5], [0.0, -1.0]])), 45.0)
         assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (1, 0)
         # with outside_ok too: a start that is not upward is an error, not a status.
         with pytest.raises(InvalidInput) as info:
@@ -150,9 +150,18 @@ class TestSphereChunks:
     def test_a_start_below_the_ground_in_a_later_chunk(self):
         z = np.full((200, 200), 10.0)
         z[150, 7], z[180, 0] = -1.0, -2.0  # flat indices 30007 and 36000: chunks 2 and 3
+        z[100, 0] = 0.0  # on the ground (allowed, if moving up) before the first bad case
         with pytest.raises(InvalidInput) as info:
-            sphere.landing((0.0, 0.0, z), (0.0, 0.0, 0.0), 45.0)
+            sphere.landing((0.0, 0.0, z), (0.0, 0.0, 1.0), 45.0)
         assert info.value.parameter == "position_m" and info.value.value == -1.0 and info.value.index == (150, 7)
+
+    def test_a_start_on_the_ground_not_moving_up_in_a_later_chunk(self):
+        vz = np.full(40000, 2.0)
+        vz[[20000, 30000]] = 0.0, -1.0
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, 0.0), (1.0, 0.0, vz.reshape(200, 200)), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (100, 0)
+        assert info.value.accepted == "upward when starting on the ground"
 
     def test_a_rotation_too_fast_in_a_later_chunk(self):
         w = np.zeros((200, 200))
@@ -168,3 +177,23 @@ class TestSphereChunks:
         with pytest.raises(InvalidInput) as info:
             sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, vz), 45.0)
         assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (20000,)
+
+
+class TestSphereStartErrorsScalar:
+    def test_a_start_on_the_ground_moving_down_names_its_velocity(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, 0.0), (1.0, 0.0, -1.0), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == -1.0 and info.value.index is None
+        assert info.value.accepted == "upward when starting on the ground"
+
+    def test_an_apex_from_below_the_ground_is_an_error_unless_outside_ok(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, -1.0), (0.0, 0.0, 5.0), 45.0)
+        assert info.value.parameter == "position_m" and info.value.value == -1.0
+        assert sphere.apex((0.0, 0.0, -1.0), (0.0, 0.0, 5.0), 45.0, outside_ok=True).status == sphere.OUTSIDE
+
+    def test_a_slow_upward_start_has_its_apex(self):
+        top = sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, 0.25), 45.0)
+        assert top.status == sphere.FOUND
+        assert top.time_s == pytest.approx(ref.fly([0.0, 0.0, 10.0], [0.0, 0.0, 0.25], 45.0, 9.80665,
+                                                   7.292115e-5).apex.time, rel=1e-10)
