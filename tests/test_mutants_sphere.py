@@ -1,0 +1,199 @@
+"""Tests written to kill mutants of core/sphere.py that survived issue 22's mutation run
+(docs/mutation.md, docs/mutation-sphere.md): Kepler's equation solved in few steps and to
+rounding, small bodies, the landing and apex searches' limits and error fields.
+References are independent: DOP853 flights and the mpmath Earth of tests/reference_sphere.py,
+or closed forms."""
+
+import math
+
+import numpy as np
+import pytest
+
+import reference_sphere as ref
+from rotframe.core import InvalidInput, sphere
+
+
+@pytest.fixture
+def kepler_evaluations(monkeypatch):
+    """Counts the evaluations of the universal Kepler equation t(χ) (the solver's work)."""
+    count = [0]
+    original = sphere._Problem.time_at
+
+    def counting(self, chi):
+        count[0] += 1
+        return original(self, chi)
+
+    monkeypatch.setattr(sphere._Problem, "time_at", counting)
+    return count
+
+
+class TestSphereKeplerSolve:
+    """state_at finds χ(t) by a safeguarded Newton iteration: a handful of evaluations of
+    t(χ) for a drop, a throw, an orbit and an escape alike, and t = 0 at once."""
+
+    CASES = [  # t, position, velocity, latitude, g, ω, R, most evaluations of t(χ)
+        (0.3, (0.0, 0.0, 1.0), (0.0, 0.0, 0.0), 45.0, 9.81, 7.292115e-5, 6.371e6, 10),
+        (0.0, (0.0, 0.0, 1.0), (0.0, 0.0, 0.0), 45.0, 9.81, 7.292115e-5, 6.371e6, 5),
+        (10.0, (0.0, 0.0, 0.0), (0.0, 0.0, 50.0), -45.0, 9.81, 7.292115e-5, 6.371e6, 10),
+        (3000.0, (0.0, 0.0, 0.0), (7900.0, 0.0, 0.0), 0.0, 9.81, 7.292115e-5, 6.371e6, 12),
+        (3000.0, (0.0, 0.0, 0.0), (0.0, 0.0, 12000.0), 90.0, 9.81, 7.292115e-5, 6.371e6, 14),
+        (10.0, (0.0, 0.0, 0.0), (0.0, 0.0, 0.05), 30.0, 0.01, 0.0, 1000.0, 10),
+    ]
+
+    @pytest.mark.parametrize("t, r0, v0, lat, g, w, radius, most", CASES)
+    def test_few_evaluations_of_keplers_equation(self, kepler_evaluations, t, r0, v0, lat, g, w, radius, most):
+        sphere.state_at(t, r0, v0, lat, g, w, radius)
+        assert kepler_evaluations[0] <= most
+        kepler_evaluations[0] = 0
+        sphere.state_at(np.array([0.0, t, 2.0 * t]), r0, v0, lat, g, w, radius)
+        assert kepler_evaluations[0] <= most + 4
+
+    def test_a_small_planet_whose_anomaly_grows_slower_than_time(self):
+        # dχ/dt = √GM/|D| ≈ √g₀ = 0.1 here: χ(t) < t, unlike on the Earth (√g ≈ 3.1).
+        r0, v0, lat, g, w, radius = [0.0, 0.0, 0.5], [0.02, 0.0, 0.05], 30.0, 0.01, 0.0, 1000.0
+        flight = ref.fly(r0, v0, lat, g, w, radius=radius)
+        for t in (0.25 * flight.landing.time, flight.landing.time):
+            r, v = sphere.state_at(t, tuple(r0), tuple(v0), lat, g, w, radius)
+            want = flight.position(t)
+            assert np.all(np.abs(np.array(r) - want) <= 1e-9 * np.abs(want) + 1e-12)
+        assert np.all(np.abs(np.array(v) - flight.landing.velocity) <= 1e-9 * np.abs(flight.landing.velocity))
+
+    def test_the_smallest_positive_time_gives_the_start(self):
+        # √GM·t/ρ₀ underflows to 0 at t = 5e-324 s when √g₀ < ½: the bracket must still grow
+        # upward from there (t(χ) < 0 for χ < 0).
+        r, v = sphere.state_at(5e-324, (0.0, 0.0, 0.0), (0.0, 0.0, 0.05), 30.0, 0.01, 0.0, 1000.0)
+        assert r == (0.0, 0.0, 0.0) and v == pytest.approx((0.0, 0.0, 0.05), rel=1e-15)
+
+    def test_a_first_residual_of_exactly_one_second_is_not_taken_for_zero(self):
+        # Times of a 3 km/s throw where the first iterate χ = √GM t/ρ₀ misses t by exactly 1 s
+        # (found by scanning the floats next to the crossing): only diff == 0 ends the search.
+        r0, v0, lat, g, w, radius = (0.0, 0.0, 0.0), (0.0, 0.0, 3000.0), 45.0, 9.81, 7.292115e-5, 6.371e6
+        problem = sphere._Inputs(r0, v0, lat, g, w, radius).problem()
+
+        def first_residual(t):
+            return problem.time_at(problem.sqrt_mu * t / problem.rho0)[0] - t
+
+        lo, hi = 1.0, 600.0
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if first_residual(mid) < 1.0 else (lo, mid)
+        times = [t for t in (lo + k * math.ulp(lo) for k in range(-2000, 2000)) if first_residual(t) == 1.0]
+        assert times, "no float time with a residual of exactly 1 s near the crossing"
+        flight = ref.fly(list(r0), list(v0), lat, g, w, radius=radius)
+        t = times[0]
+        r, v = sphere.state_at(t, r0, v0, lat, g, w, radius)
+        want = flight.position(t)
+        assert np.all(np.abs(np.array(r) - want) <= 1e-9 * np.abs(want) + 1e-9)
+        want_v = np.array(v0) - np.array([0.0, 0.0, g * t]) + flight.solution.sol(t)[3:]
+        assert np.all(np.abs(np.array(v) - want_v) <= 1e-9 * np.abs(want_v) + 1e-9)
+
+
+class TestSphereSiteNearThePole:
+    """A hair from the pole of a fast-spinning planet (k/g = 0.24, cos λ ≈ 2e-16): g c lies
+    below the rounding of k, but g > k puts g₀ near g, far from the break-up root g₀ ≈ k + g c."""
+
+    LAT, G, W = 89.99999999999999, 3.7, 3e-3
+
+    def test_the_site_is_computed_not_refused(self):
+        e = ref.earth(self.LAT, self.G, self.W, 1e5)
+        for lat in (self.LAT, np.array([self.LAT, 45.0])):
+            site = sphere.site(lat, self.G, self.W, 1e5)
+            gm, g0, tilt = (np.ravel(v)[0] for v in (site.gm_m3_s2, site.g0_m_s2, site.tilt_rad))
+            assert gm == pytest.approx(e.gm, rel=1e-14) and g0 == pytest.approx(self.G, rel=1e-14)
+            # cos λ itself is only known to ~1e-16 absolute here (λ in radians next to π/2).
+            assert abs(tilt - e.eps) <= 1e-16
+        drop = sphere.landing((0.0, 0.0, 100.0), (0.0, 0.0, 0.0), self.LAT, self.G, self.W, 1e5)
+        assert drop.status == sphere.LANDED
+        assert drop.time_s == pytest.approx(ref.fly([0.0, 0.0, 100.0], [0.0, 0.0, 0.0], self.LAT, self.G, self.W,
+                                                     radius=1e5).landing.time, rel=1e-10)
+
+    def test_below_break_up_it_is_still_refused(self):
+        # k = ω²R = 4.5 > g = 3.7: g₀ ≈ k + g c is k to the precision of the arithmetic.
+        for lat in (self.LAT, np.array([45.0, self.LAT])):
+            with pytest.raises(InvalidInput) as info:
+                sphere.site(lat, self.G, self.W, 5e5)
+            assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
+            assert info.value.value == (self.W, 5e5, self.G, self.LAT)
+
+
+class TestSphereApexErrors:
+    """An apex needs an upward start: the error names velocity_m_s, its value and the case."""
+
+    @pytest.mark.parametrize("outside_ok", [False, True])
+    @pytest.mark.parametrize("vz", [0.0, -2.0])
+    def test_a_start_not_moving_up_has_no_apex(self, vz, outside_ok):
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, vz), 45.0, outside_ok=outside_ok)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == vz and info.value.index is None
+        assert info.value.accepted == "upward (v_z > 0) to have an apex"
+
+    def test_in_an_array_the_first_case_not_moving_up_is_named(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, np.array([[5.0, 0.5], [0.0, -1.0]])), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (1, 0)
+        # with outside_ok too: a start that is not upward is an error, not a status.
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, np.array([5.0, -1.0])), 45.0, outside_ok=True)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == -1.0 and info.value.index == (1,)
+
+    def test_with_outside_ok_a_start_below_the_ground_is_a_status(self):
+        top = sphere.apex((0.0, 0.0, np.array([10.0, -5.0])), (1.0, 0.0, 5.0), 45.0, outside_ok=True)
+        assert list(top.status) == [sphere.FOUND, sphere.OUTSIDE] and math.isnan(top.time_s[1])
+        flight = ref.fly([0.0, 0.0, 10.0], [1.0, 0.0, 5.0], 45.0, 9.80665, 7.292115e-5)
+        assert top.time_s[0] == pytest.approx(flight.apex.time, rel=1e-10)
+
+
+class TestSphereChunks:
+    """Above 2 × 16384 cases the cases are solved in chunks; an error in a later chunk still
+    names the first bad case, by its index in the caller's shape (and its value)."""
+
+    def test_a_start_below_the_ground_in_a_later_chunk(self):
+        z = np.full((200, 200), 10.0)
+        z[150, 7], z[180, 0] = -1.0, -2.0  # flat indices 30007 and 36000: chunks 2 and 3
+        z[100, 0] = 0.0  # on the ground (allowed, if moving up) before the first bad case
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, z), (0.0, 0.0, 1.0), 45.0)
+        assert info.value.parameter == "position_m" and info.value.value == -1.0 and info.value.index == (150, 7)
+
+    def test_a_start_on_the_ground_not_moving_up_in_a_later_chunk(self):
+        vz = np.full(40000, 2.0)
+        vz[[20000, 30000]] = 0.0, -1.0
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, 0.0), (1.0, 0.0, vz.reshape(200, 200)), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (100, 0)
+        assert info.value.accepted == "upward when starting on the ground"
+
+    def test_a_rotation_too_fast_in_a_later_chunk(self):
+        w = np.zeros((200, 200))
+        w[170, 3], w[190, 9] = 3e-3, 4e-3  # ω²R = 4.5 and 8 > g₀ = g = 3.7 at the pole
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, 10.0), (0.0, 0.0, 0.0), 90.0, 3.7, w, 5e5)
+        assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
+        assert info.value.value == (3e-3, 5e5, 3.7, 90.0) and info.value.index == (170, 3)
+
+    def test_a_start_not_moving_up_in_a_later_chunk_has_no_apex(self):
+        vz = np.full(40000, 5.0)
+        vz[[20000, 30000]] = 0.0, -1.0
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, vz), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (20000,)
+
+
+class TestSphereStartErrorsScalar:
+    def test_a_start_on_the_ground_moving_down_names_its_velocity(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, 0.0), (1.0, 0.0, -1.0), 45.0)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == -1.0 and info.value.index is None
+        assert info.value.accepted == "upward when starting on the ground"
+
+    def test_an_apex_from_below_the_ground_is_an_error_unless_outside_ok(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, -1.0), (0.0, 0.0, 5.0), 45.0)
+        assert info.value.parameter == "position_m" and info.value.value == -1.0
+        assert sphere.apex((0.0, 0.0, -1.0), (0.0, 0.0, 5.0), 45.0, outside_ok=True).status == sphere.OUTSIDE
+
+    def test_a_slow_upward_start_has_its_apex(self):
+        top = sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, 0.25), 45.0)
+        assert top.status == sphere.FOUND
+        assert top.time_s == pytest.approx(ref.fly([0.0, 0.0, 10.0], [0.0, 0.0, 0.25], 45.0, 9.80665,
+                                                   7.292115e-5).apex.time, rel=1e-10)
