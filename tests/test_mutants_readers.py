@@ -209,3 +209,261 @@ def test_functions_of_numbers_count_toward_the_nesting_limit():
     assert "nested more than 3" in budget_refused("sin(cos(tan(exp(1))))")
     assert "nested more than 3" in budget_refused("x*sin(cos(tan(exp(1))))")
     assert "nested more than 3" in budget_refused("sin(cos(tan(exp(x))))")
+
+
+# ── numbers to numeric powers (a second mutation run, 2026-12-18) ───────────
+
+@pytest.mark.parametrize("text, value, exact", [
+    ("2^-1", 0.5, 0.5),                       # a negative power of a non-zero number is a number
+    ("2^0.5", math.sqrt(2), None), ("0.5^0.5", math.sqrt(0.5), None),
+    ("0^1", 0.0, 0), ("0^2", 0.0, 0), ("0^0.5", 0.0, None),  # zero to a positive power, whole or not
+    ("(-2)^3", -8.0, -8), ("(-2)^2", 4.0, 4),   # a negative number to a whole power
+    ("pi^2", math.pi ** 2, None),               # not rational: a float only
+    ("10^50", 1e50, 10 ** 50), ("10^-50", 1e-50, None),  # exactly at the number bound, and its inverse
+])
+def test_numeric_powers_are_their_values(text, value, exact):
+    info = budget(text)
+    assert info.approx == pytest.approx(value, rel=1e-15, abs=0)
+    if exact is not None:
+        assert info.exact == exact
+    if text == "10^-50":
+        assert info.exact == Fraction(1, 10 ** 50)
+
+
+@pytest.mark.parametrize("text, reason", [
+    ("0^0", "a division by zero (0 to a power <= 0)"), ("0^-1", "a division by zero (0 to a power <= 0)"),
+    ("(-2)^0.5", "a negative number to a fractional power (not real)"),
+    ("(-8)^(1/3)", "a negative number to a fractional power (not real)"),
+    ("(-2)^pi", "a negative number to a fractional power (not real)"),
+    ("10^51", "a number beyond 1e+50 (or below its inverse)"),
+    ("10^-51", "a number beyond 1e+50 (or below its inverse)"),
+    ("2^101", "an exponent of 101"),
+])
+def test_numeric_powers_outside_their_domain_are_refused(text, reason):
+    assert budget_refused(text).startswith(reason + "; accepted: ")
+
+
+def test_sinh_and_cosh_reach_half_the_number_bound():
+    # x = 115.12925464970229 is log(1e50) as a float: exp(x) is just beyond 1e50 and refused, but
+    # sinh(x) = cosh(x) = 1e50/2 are within the bound.
+    x = "115.12925464970229"
+    assert float(x) == math.log(1e50)
+    assert budget(f"sinh({x})").approx == pytest.approx(5e49, rel=1e-12)
+    assert budget(f"cosh(-{x})").approx == pytest.approx(5e49, rel=1e-12)
+    assert "a number larger than 1e+50" in budget_refused(f"exp({x})")
+
+
+# ── potentials SymPy would make infinite or undefined ──────────────────────
+
+from rotframe.expression import parse_potential  # noqa: E402
+
+
+@pytest.mark.parametrize("text", [
+    "0*(x/(x-x))",               # nan: 0·zoo
+    "x/(x-x)",                    # zoo: a division by the zero x − x
+    "1/atan(1/(x-x))^2",          # oo: SymPy's interval (4/pi^2, oo), from atan(zoo) = (-pi/2, pi/2)
+    "-1/atan(1/(x-x))^2",         # -oo: (-oo, -4/pi^2)
+])
+def test_a_potential_sympy_makes_infinite_is_refused_naming_it(text):
+    with pytest.raises(InputError) as caught:
+        parse_potential(text, "--potential")
+    assert caught.value.option == "--potential"
+    assert caught.value.message == f"{text!r} is not finite (a division by zero?)"
+
+
+def test_the_potential_readers_errors_name_the_option_they_are_given():
+    with pytest.raises(InputError) as caught:
+        parse_potential("x+", "--V")            # the grammar's refusal
+    assert caught.value.option == "--V"
+    with pytest.raises(InputError) as caught:
+        parse_potential("exp(116)", "--V")      # the budget's refusal
+    assert caught.value.option == "--V" and "exp of a number beyond +-115" in caught.value.message
+
+
+# ── grids of plain decimals: computed exactly from the typed digits ────────
+
+from fractions import Fraction  # noqa: E402
+
+from rotframe.parsing import is_bare_number, quantity_parser  # noqa: E402
+
+HEIGHT = quantity_parser(LENGTH)
+
+
+def heights(text: str):
+    return list(parse_sweep(text, "--height", HEIGHT))
+
+
+def heights_refused(text: str) -> str:
+    with pytest.raises(InputError) as caught:
+        parse_sweep(text, "--height", HEIGHT)
+    assert caught.value.option == "--height"
+    return caught.value.message
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("0:1:0.1", [k / 10 for k in range(11)]),            # 0.3, not 0.30000000000000004
+    ("-0.3:0.3:0.1", [k / 10 for k in range(-3, 4)]),    # negative decimals, exact too
+    ("0.3:-0.3:-0.1", [k / 10 for k in range(3, -4, -1)]),
+    ("0e-400:0.4:0.1", [k / 10 for k in range(5)]),      # an exponent of -400 is still exact
+])
+def test_a_grid_of_decimals_is_exact(text, expected):
+    assert heights(text) == expected
+    assert list(parse_sweep(text, "--lat", parse_latitude)) == expected  # latitudes alike
+
+
+def test_a_grid_past_the_exponent_bound_is_not_scaled_to_integers(monkeypatch):
+    # Beyond 10^±400 the typed decimals are not turned into integers (1e-999999999 would be
+    # scaled by a billion-digit power of ten): the grid is computed in floats instead.
+    scaled = []
+    original = parsing._scaled_integer
+
+    def spy(number, low):
+        scaled.append(low)
+        assert low >= -400, f"a grid scaled by 10^{-low}"
+        return original(number, low)
+
+    monkeypatch.setattr(parsing, "_scaled_integer", spy)
+    assert heights("0e-401:0.4:0.1") == [0.0, 0.1, 0.2, 0.1 * 3, 0.4]  # floats: 0.30000000000000004
+    assert heights("1e-999999999:1:0.5") == [0.0, 0.5, 1.0]
+    assert heights("0e500:1:0.5") == [0.0, 0.5, 1.0]
+    assert scaled == []
+    assert heights("0e-400:0.4:0.1") == [0.0, 0.1, 0.2, 0.3, 0.4] and scaled == [-400] * 3
+
+
+@pytest.mark.parametrize("text, expected", [
+    # STOP within 1e-9 of a step beyond the last grid point: on the grid (the typed rounding)
+    ("0:0.1000000001:0.1", [0.0, 0.1000000001]),         # exactly 1e-9 of a step beyond
+    ("0:0.10000000005:0.1", [0.0, 0.10000000005]),       # 5e-10 of a step beyond
+    ("0:0.101:0.1", [0.0, 0.1]),                         # 1e-2 of a step beyond: not reached
+    # STOP within 1e-9 of a step before the next grid point: that point is STOP
+    ("0:0.9999999999:0.1", [k / 10 for k in range(10)] + [0.9999999999]),  # exactly 1e-9 short
+    ("0:0.2999999999:0.15", [0.0, 0.15, 0.2999999999]),  # 1/1.5e9 of a step short
+    ("0:0.999:0.1", [k / 10 for k in range(10)]),        # 1e-2 of a step short: not reached
+])
+def test_a_grid_ends_on_a_stop_within_1e9_of_a_step(text, expected):
+    assert heights(text) == expected
+
+
+def test_a_stop_snapped_onto_the_grid_counts_toward_the_case_limit():
+    # 2 000 000 points from 0 to 1 999 999, and STOP 1e-10 short of one more: 2 000 001 cases
+    assert heights_refused("0:1999999.9999999999:1") == (
+        f"'0:1999999.9999999999:1' makes 2000001 cases; at most {MAX_CASES} are allowed")
+
+
+@pytest.mark.parametrize("text, shown", [
+    ("0:2000000:1", "2000001"),                  # the count itself
+    ("1:1000000000000:1", "about 1e12"),         # 10^12 cases: its order of magnitude
+    ("0:1000000000000:1", "about 1e12"),
+    ("0:2000000000000:1", "about 1e12"),
+    ("0:10000000000000:1", "about 1e13"),
+])
+def test_too_many_cases_are_counted_in_the_message(text, shown):
+    assert heights_refused(text) == f"{text!r} makes {shown} cases; at most {MAX_CASES} are allowed"
+
+
+def test_a_grid_with_a_unit_is_computed_in_50_digits():
+    # 29 significant digits: START is 1e-13 beyond a tie between two floats (2^52 + 0.5), so it
+    # reads as 2^52 + 1; rounded to 28 digits first it would read as 2^52. Every point is the
+    # typed decimal START + i·STEP rounded once to a float (Python's Decimal as the reference).
+    import decimal
+
+    start, stop = "4503599627370496.5000000000001", "4503599627370506.5000000000001"
+    with decimal.localcontext(decimal.Context(prec=80)):
+        expected = [float(decimal.Decimal(start) + i * decimal.Decimal("0.5")) for i in range(21)]
+    assert expected[:3] == [2.0 ** 52 + 1, 2.0 ** 52 + 1, 2.0 ** 52 + 2]
+    assert heights(f"{start}:{stop}:0.5 m") == expected
+    assert heights(f"{start}m:{stop}m:0.5m") == expected
+
+
+def test_a_grid_with_units_spelled_differently_is_stepped_in_floats():
+    # The exact grid needs one unit text for all three parts; "m" and "meter" are converted
+    # one by one and the grid is START + i·STEP in floats (the float path's 0.30000000000000004).
+    assert heights("0m:1meter:0.1m") == [i * 0.1 for i in range(10)] + [1.0]
+    assert heights("0m:1m:0.1m") == [k / 10 for k in range(11)]
+
+
+def test_hemisphere_letters_on_every_part_of_a_grid():
+    # every part ends in N or S: one common "unit" text that is no unit; read as latitudes
+    assert list(parse_sweep("10N:20N:5N", "--lat", parse_latitude)) == [10.0, 15.0, 20.0]
+    assert list(parse_sweep("10S:30S:10S", "--lat", parse_latitude)) == [-10.0, -20.0, -30.0]
+
+
+# ── plain numbers (the drag coefficient takes no unit) ─────────────────────
+
+@pytest.mark.parametrize("text, bare", [
+    ("9.8", True), ("-33.87", True), ("1e-05", True), (" 0.47 ", True), ("−2", True),
+    ("0." + "0" * 197 + "1", True),          # 200 characters: the longest value read
+    ("1" * 201, False),                      # 201: too long to be read at all
+    ("9.8 m", False), ("9.8m", False), ("x", False), ("", False), ("nan", False), ("1e", False),
+])
+def test_bare_numbers(text, bare):
+    assert is_bare_number(text) is bare
+
+
+# ── names outside the table: read by pint, from units.txt, in Decimals ─────
+
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+
+def fresh_pint(monkeypatch):
+    monkeypatch.setattr(parsing, "_registry", None)
+    monkeypatch.setattr(parsing, "_resolved", {})
+
+
+def test_names_outside_the_table_are_read_by_pint_exactly(monkeypatch):
+    fresh_pint(monkeypatch)
+    parsing._resolve("meter")  # loads the table
+    assert "kft" not in parsing._table
+    # 1 kft = 1000 international feet of 0.3048 m (exact by definition): 0.1 kft is 30.48 m,
+    # which a float factor (304.79999999999995) would miss
+    assert parse_quantity("0.1 kft", "--height", LENGTH) == 30.48
+    assert parse_quantity("2.5 Mm", "--height", LENGTH) == 2.5e6
+    registry = parsing.unit_registry()
+    assert parsing.unit_registry() is registry  # created once
+    assert parsing._import_pint_without_arrays() is sys.modules["pint"]
+    # With no usable table pint decides every name: only those of units.txt (pint's own
+    # definitions know the parsec; rotframe's do not).
+    fresh_pint(monkeypatch)
+    monkeypatch.setattr(parsing, "_table", {})
+    monkeypatch.setattr(parsing, "_table_names", None)
+    with pytest.raises(InputError) as caught:
+        parse_quantity("1 parsec", "--height", LENGTH)
+    assert "unknown unit 'parsec'" in caught.value.message
+    assert parse_quantity("0.1 kft", "--height", LENGTH) == 30.48
+
+
+PINT_PROBE = """
+import sys
+from rotframe import parsing
+value = parsing.parse_quantity("0.1 kft", "--height", parsing.LENGTH)
+print(sorted(m for m in ("pint", "numpy", "scipy") if m in sys.modules), value)
+"""
+
+
+def test_pint_is_loaded_without_numpy_for_a_name_outside_the_table():
+    done = subprocess.run([sys.executable, "-c", PINT_PROBE], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split() == ["['pint']", "30.48"]
+
+
+def test_the_regenerated_table_reads_units_txt_as_it_is_now(monkeypatch, tmp_path):
+    from decimal import Decimal
+
+    import pint
+
+    parsing.unit_registry()  # the registry already loaded knows none of the names added below
+    long_name = "abcdefghijklmnopqrstuvwxyzabcdefghijklmn"  # 40 characters: the longest name read
+    units = tmp_path / "units.txt"
+    units.write_text(open(parsing.DEFINITIONS_FILE, encoding="utf-8").read()
+                     + f"\n{long_name} = 2 * meter\n{long_name}o = 3 * meter\n", encoding="utf-8")
+    monkeypatch.setattr(parsing, "DEFINITIONS_FILE", str(units))
+    text = parsing._unit_table_text()
+    lines = text.splitlines()
+    assert lines[2] == f"# with pint {pint.__version__}; do not edit."
+    entries = {name: (Decimal(factor), dimension) for name, factor, dimension in
+               (line.split("\t") for line in lines if not line.startswith(("#", "@")))}
+    assert entries[long_name] == (2, "[length]=1")
+    assert long_name + "s" not in entries and long_name + "o" not in entries  # 41 characters: not handed over
+    assert entries["ft"] == (Decimal("0.3048"), "[length]=1") and entries["meters"] == (1, "[length]=1")
+    assert lines[3] == f"@source {parsing._crc(str(units))}"
