@@ -394,6 +394,7 @@ def parse_potential(text: str, option: str = "--potential"):
         raise AssertionError(kind)
 
     result = build(tree)
-    if result.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+    # SymPy's atan of a division by zero (zoo) is the interval AccumBounds(-pi/2, pi/2): no value
+    if result.has(sp.nan, sp.zoo, sp.oo, -sp.oo) or result.has(sp.AccumBounds):
         raise InputError(option, f"{_quote(text)} is not finite (a division by zero?)")
     return result

@@ -53,6 +53,18 @@ def test_observed_hostile_potentials_are_refused_in_one_line(text, reason):
     assert len(message) < 400
 
 
+@pytest.mark.parametrize("text", ["atan(1/(x-x))", "x*atan(1/(x-x))", "1/(atan(1/(x-x))+2)",
+                                  "log(atan(1/(x-x))+pi/2)", "exp(-1/atan(1/(x-x))^2)"])
+def test_atan_of_a_division_by_zero_is_refused(text):
+    # SymPy reads atan(1/0) as the interval AccumBounds(-pi/2, pi/2); derive printed Lagrange
+    # equations of intervals (and "CHECK FAILED" for x*atan(1/(x-x))) before this was refused.
+    with pytest.raises(InputError) as caught:
+        parse_potential(text)
+    assert caught.value.option == "--potential"
+    assert caught.value.message == f"{text!r} is not finite (a division by zero?)"
+    assert parse_potential("atan(x)") == sp.atan(X)
+
+
 def test_refusals_come_before_sympy_sees_the_text(monkeypatch):
     """The budget runs on the reader's own tree: building SymPy objects is never reached."""
     reached = []
