@@ -467,3 +467,102 @@ def test_the_regenerated_table_reads_units_txt_as_it_is_now(monkeypatch, tmp_pat
     assert long_name + "s" not in entries and long_name + "o" not in entries  # 41 characters: not handed over
     assert entries["ft"] == (Decimal("0.3048"), "[length]=1") and entries["meters"] == (1, "[length]=1")
     assert lines[3] == f"@source {parsing._crc(str(units))}"
+
+
+# ── the budget: numbers computed exactly, and the estimate of SymPy's terms ─
+
+from rotframe.expression import Counter  # noqa: E402
+
+
+def sympy_terms(text: str) -> int:
+    """Terms of SymPy's own expansion of the potential (the independent count)."""
+    import sympy as sp
+
+    return len(sp.Add.make_args(sp.expand(parse_potential(text))))
+
+
+@pytest.mark.parametrize("text, exact, approx", [
+    ("2*3", 6, 6.0), ("3/1", 3, 3.0), ("-1/3", Fraction(-1, 3), -1 / 3),
+    ("pi*2", None, 2 * math.pi), ("pi/2", None, math.pi / 2), ("-pi", None, -math.pi), ("pi+1", None, math.pi + 1),
+    ("1e50", 10 ** 50, 1e50), ("1e-120", Fraction(1, 10 ** 120), 1e-120),  # the bounds themselves
+    ("1+1e-120", 1 + Fraction(1, 10 ** 120), 1.0),  # numerator and denominator of 399 bits: allowed
+])
+def test_numbers_are_computed_exactly_when_rational(text, exact, approx):
+    info = budget(text)
+    assert info.exact == exact and info.approx == pytest.approx(approx, rel=1e-15, abs=0)
+
+
+@pytest.mark.parametrize("text, reason", [
+    ("10+1e-120", "a number with more than 120 digits"),  # numerator 10^121 + 1: 402 bits
+    ("1e-100*1e-100*1e50*1e50", "a number with more than 120 digits"),  # 1e-200 on the way
+    ("1e50*10", "a number larger than 1e+50"), ("1e50+1e50", "a number larger than 1e+50"),
+    ("pi*1e50/1e50", "a number larger than 1e+50"),  # a partial product beyond the bound
+    ("1/(2-2)", "a division by zero"), ("x/(2-2)", "a division by zero"),
+])
+def test_numbers_beyond_the_bounds_are_refused(text, reason):
+    assert budget_refused(text).startswith(reason + "; accepted: ")
+
+
+def test_a_number_with_too_many_digits_is_refused_naming_the_option():
+    for text in ("1e-121", "x + 1e-121"):
+        with pytest.raises(InputError) as caught:
+            parse_potential(text, "--V")
+        assert caught.value.option == "--V"
+        assert caught.value.message.startswith("a number with more than 120 digits; accepted: ")
+
+
+@pytest.mark.parametrize("text, terms", [
+    ("x^4", 1), ("x^-2", 1), ("x^y", 1), ("sin(x)", 1), ("x+1", 2), ("(x+y+z)^1", 3), ("(x+y)^4", 5),
+    ("(x+y)*(x+z)", 4), ("(x+y+z)^5*(a+b+c)^5", 441), ("(x+y+z)^30", 496),
+])
+def test_the_term_estimate_is_sympys_count_where_nothing_cancels(text, terms):
+    assert budget(text).terms == terms == sympy_terms(text)
+
+
+def test_the_term_estimate_bounds_sympys_count():
+    assert budget("r^2").terms == 6 >= sympy_terms("r^2")  # r counts as x² + y² + z²
+    assert budget("(x+y+z)^5*(x+y+z)^5").terms == 441 >= sympy_terms("(x+y+z)^5*(x+y+z)^5")
+
+
+@pytest.mark.parametrize("text, estimate", [
+    # Hand-computed from the rules in check_budget: a sum's terms add up and its work is its
+    # children's plus its terms; a power of a sum has C(n + k − 1, k) terms (work: the base's
+    # plus those); a function's argument is expanded and squared into the work; a denominator
+    # adds its terms to the work; a^b with a symbolic b adds both sides' terms; the estimate is
+    # max(3 · terms, work).
+    ("(x+y+z)^31", 1584),              # 3 · C(33, 2) = 3 · 528
+    ("exp((x+y+z)^8)", 2073),          # (3 + 45) + 45²
+    ("exp((x+y+z)^8+1)", 2210),        # ((3 + 45) + 0 + 46) + 46²
+    ("x/(x+y+z)^40", 1726),            # (3 + 861) + 861 + 1
+    ("(x+y+z+a+b)^-20", 10631),        # 5 + C(24, 4): the denominator is expanded too
+    ("x^((x+y+z+a+b)^-20)", 10633),    # 0 + 10631 + 1 + 1
+    ("(x+y+z+m+g+k+G+M+R+a+b+c)^100", 3 * 10 ** 12),  # C(111, 100) terms, capped at 10^12
+    ("(x+y+z)^98*(x+y+z)^98*(x+y+z)^98*(x+y+z)^98", 3 * 10 ** 12),  # 4950^4, capped at 10^12
+])
+def test_the_term_estimate_in_the_refusal(text, estimate):
+    assert budget_refused(text).startswith(f"it would expand to about {estimate} terms; accepted: ")
+
+
+def test_the_estimate_at_the_limit_is_accepted():
+    assert budget("(x+y+z)^30").terms * 3 == 1488  # under 1500
+    assert budget("x/(x+y+z)^30").work == (3 + 496) + 496 + 1
+
+
+@pytest.mark.parametrize("text", [
+    "sin(cos(tan(exp(x)+x)))", "sin(cos(tan(exp(x)*x)))", "sin(cos(tan(exp(x)^2)))", "sin(cos(tan(exp(x)^-1)))",
+    "sin(cos(tan(x^y)))",  # a^b with a symbolic b counts as a function (its derivative has log a)
+])
+def test_functions_nest_through_sums_products_and_powers(text):
+    assert budget_refused(text).startswith("functions nested more than 3 deep")
+    assert budget(text[len("sin("):-1]).functions == 3  # one level less: accepted
+
+
+def test_a_symbolic_power_is_one_function_deep():
+    assert budget("x^y").functions == 1 and budget("sin(cos(x^y))").functions == 3
+    assert budget("sin(x^-2)").functions == 1
+
+
+def test_the_budget_counts_one_step_per_node():
+    counter = Counter()
+    check_budget(parse_tree("x + y*z"), "--potential", counter)  # add, x, mul, y, z
+    assert counter.steps == 5
