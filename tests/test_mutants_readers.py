@@ -566,3 +566,120 @@ def test_the_budget_counts_one_step_per_node():
     counter = Counter()
     check_budget(parse_tree("x + y*z"), "--potential", counter)  # add, x, mul, y, z
     assert counter.steps == 5
+
+
+# ── the potential's grammar: messages, options, and the work it counts ────
+
+from rotframe.expression import tokens  # noqa: E402
+
+
+def tree_refused(text: str) -> str:
+    with pytest.raises(InputError) as caught:
+        parse_tree(text, "--V")
+    assert caught.value.option == "--V"
+    return caught.value.message
+
+
+LONG_40 = "x" + "+x" * 19 + "+"    # 40 characters: quoted whole
+LONG_41 = "x" + "+x" * 19 + " +"   # 41: cut to 37 and "..."
+
+
+@pytest.mark.parametrize("text, message", [
+    ("sin x", "expected '(', found 'x' in 'sin x'"),
+    ("sin(x", "expected ')' at the end of 'sin(x'"),
+    ("sin(x(", "expected ')', found '(' in 'sin(x('"),
+    ("(x", "expected ')' at the end of '(x'"),
+    ("(x y", "expected ')', found 'y' in '(x y'"),
+    ("x+", "expected more at the end of 'x+'"),
+    ("x)", "unexpected ')' in 'x)'"),
+    (LONG_40, f"expected more at the end of {LONG_40!r}"),
+    (LONG_41, f"expected more at the end of {LONG_41[:37] + '...'!r}"),
+])
+def test_grammar_errors_say_what_was_expected_where(text, message):
+    assert tree_refused(text) == message
+
+
+@pytest.mark.parametrize("text, start", [
+    ("x$", "unexpected '$'; accepted: numbers, x y z"),
+    ("x+$abcdefghijklmnop", "unexpected '$abcdefghijk'; accepted: "),  # twelve characters shown
+    ("   ", "empty; accepted: numbers, x y z"),
+    ("foo", "unknown name 'foo'; accepted: numbers, x y z"),
+    ("*x", "unexpected '*' in '*x'; accepted: numbers, x y z"),
+    ("1e-121", "a number with more than 120 digits; accepted: "),
+    ("x" + "+x" * 200, "longer than 400 characters; accepted: "),
+])
+def test_grammar_refusals_name_the_option_and_what_is_accepted(text, start):
+    assert tree_refused(text).startswith(start)
+
+
+def test_the_length_limit_is_400_characters():
+    text = "x" + "+x" * 199 + " "  # 400 characters
+    assert len(text) == 400 and parse_tree(text)[0] == "add"
+
+
+def test_signs_and_operators_build_the_right_numbers():
+    assert budget("2+3").exact == 5 and budget("2-3").exact == -1 and budget("+2").exact == 2
+    assert budget("6/3*2").exact == 4 and budget("-2").exact == -2
+    import sympy as sp
+    from rotframe.core.symbolic import X
+
+    assert parse_potential("+x") == X and parse_potential("-x") == -X
+
+
+def test_a_call_counts_one_level_of_nesting():
+    assert parse_tree("sin(" + "(" * 39 + "x" + ")" * 39 + ")")[0] == "call"  # 40 deep: allowed
+    assert tree_refused("sin(" + "(" * 40 + "x" + ")" * 40 + ")").startswith("nested more than 40 deep")
+
+
+def test_the_reader_counts_one_step_per_token_and_per_rule():
+    # "x": one token scanned, one taken, and expression, term, unary, power, atom entered: 7
+    counter = Counter()
+    assert counter.steps == 0
+    parse_tree("x", "--V", counter)
+    assert counter.steps == 7
+    # "x+y": 3 scanned, 3 taken, expression once, term, unary, power and atom twice each: 15
+    counter = Counter()
+    parse_tree("x+y", "--V", counter)
+    assert counter.steps == 15
+    assert tokens("x+y") == [("name", "x"), ("op", "+"), ("name", "y")]  # no counter: none counted
+
+
+def test_the_term_limit_itself_is_accepted():
+    text = "(x+y+z+a+b)*(x+y+z)^3*(a+b+c)^3"  # 5 · 10 · 10 = 500 terms: an estimate of 1500
+    assert budget(text).terms == 500
+
+
+# ── a latitude, longitude pair pasted from a map ───────────────────────────
+
+def lat_list(text: str):
+    return list(parse_sweep(text, "--lat", parse_latitude))
+
+
+@pytest.mark.parametrize("text, longitude", [
+    ("90,100", True),        # the pole and a longitude of 100°
+    ("45,90.5", True), ("45.5,180", True),
+    ("90.5,100", False),     # the first is no latitude: it is refused as one
+    ("45.5,180.5", False),   # beyond any longitude: refused as a latitude
+])
+def test_a_second_number_beyond_the_pole_is_called_a_longitude(text, longitude):
+    message = refused(text)
+    assert ("a longitude; give the latitude alone" in message) is longitude
+    if not longitude:
+        assert "is beyond the pole" in message
+
+
+def test_a_latitude_of_90_and_a_second_one_are_two_latitudes():
+    assert lat_list("45,90") == [45.0, 90.0]
+    assert lat_list("48.85,2.35") == [48.85, 2.35]  # two decimals: a sweep's, not a map's
+
+
+@pytest.mark.parametrize("text, marked", [
+    ("48.856,2.350", "48.856N,2.350N"),       # Paris, three decimals each: a map's
+    ("48.8566, 2.3522", "48.8566N,2.3522N"),
+    ("-33.925,18.424", "33.925S,18.424N"),    # Cape Town: south, east
+    ("+48.856,-2.352", "48.856N,2.352S"),
+])
+def test_a_map_pair_is_refused_with_the_hemispheres_to_mark(text, marked):
+    message = refused(text)
+    assert "looks like a latitude, longitude pair from a map" in message
+    assert message.endswith(f"mark their hemispheres ({marked})")
