@@ -209,3 +209,477 @@ def test_functions_of_numbers_count_toward_the_nesting_limit():
     assert "nested more than 3" in budget_refused("sin(cos(tan(exp(1))))")
     assert "nested more than 3" in budget_refused("x*sin(cos(tan(exp(1))))")
     assert "nested more than 3" in budget_refused("sin(cos(tan(exp(x))))")
+
+
+# ── numbers to numeric powers (a second mutation run, 2026-12-18) ───────────
+
+@pytest.mark.parametrize("text, value, exact", [
+    ("2^-1", 0.5, 0.5),                       # a negative power of a non-zero number is a number
+    ("2^0.5", math.sqrt(2), None), ("0.5^0.5", math.sqrt(0.5), None),
+    ("0^1", 0.0, 0), ("0^2", 0.0, 0), ("0^0.5", 0.0, None),  # zero to a positive power, whole or not
+    ("(-2)^3", -8.0, -8), ("(-2)^2", 4.0, 4),   # a negative number to a whole power
+    ("pi^2", math.pi ** 2, None),               # not rational: a float only
+    ("10^50", 1e50, 10 ** 50), ("10^-50", 1e-50, None),  # exactly at the number bound, and its inverse
+])
+def test_numeric_powers_are_their_values(text, value, exact):
+    info = budget(text)
+    assert info.approx == pytest.approx(value, rel=1e-15, abs=0)
+    if exact is not None:
+        assert info.exact == exact
+    if text == "10^-50":
+        assert info.exact == Fraction(1, 10 ** 50)
+
+
+@pytest.mark.parametrize("text, reason", [
+    ("0^0", "a division by zero (0 to a power <= 0)"), ("0^-1", "a division by zero (0 to a power <= 0)"),
+    ("(-2)^0.5", "a negative number to a fractional power (not real)"),
+    ("(-8)^(1/3)", "a negative number to a fractional power (not real)"),
+    ("(-2)^pi", "a negative number to a fractional power (not real)"),
+    ("10^51", "a number beyond 1e+50 (or below its inverse)"),
+    ("10^-51", "a number beyond 1e+50 (or below its inverse)"),
+    ("2^101", "an exponent of 101"),
+])
+def test_numeric_powers_outside_their_domain_are_refused(text, reason):
+    assert budget_refused(text).startswith(reason + "; accepted: ")
+
+
+def test_sinh_and_cosh_reach_half_the_number_bound():
+    # x = 115.12925464970229 is log(1e50) as a float: exp(x) is just beyond 1e50 and refused, but
+    # sinh(x) = cosh(x) = 1e50/2 are within the bound.
+    x = "115.12925464970229"
+    assert float(x) == math.log(1e50)
+    assert budget(f"sinh({x})").approx == pytest.approx(5e49, rel=1e-12)
+    assert budget(f"cosh(-{x})").approx == pytest.approx(5e49, rel=1e-12)
+    assert "a number larger than 1e+50" in budget_refused(f"exp({x})")
+
+
+# ── potentials SymPy would make infinite or undefined ──────────────────────
+
+from rotframe.expression import parse_potential  # noqa: E402
+
+
+@pytest.mark.parametrize("text", [
+    "0*(x/(x-x))",               # nan: 0·zoo
+    "x/(x-x)",                    # zoo: a division by the zero x − x
+    "1/atan(1/(x-x))^2",          # oo: SymPy's interval (4/pi^2, oo), from atan(zoo) = (-pi/2, pi/2)
+    "-1/atan(1/(x-x))^2",         # -oo: (-oo, -4/pi^2)
+])
+def test_a_potential_sympy_makes_infinite_is_refused_naming_it(text):
+    with pytest.raises(InputError) as caught:
+        parse_potential(text, "--potential")
+    assert caught.value.option == "--potential"
+    assert caught.value.message == f"{text!r} is not finite (a division by zero?)"
+
+
+def test_the_potential_readers_errors_name_the_option_they_are_given():
+    with pytest.raises(InputError) as caught:
+        parse_potential("x+", "--V")            # the grammar's refusal
+    assert caught.value.option == "--V"
+    with pytest.raises(InputError) as caught:
+        parse_potential("exp(116)", "--V")      # the budget's refusal
+    assert caught.value.option == "--V" and "exp of a number beyond +-115" in caught.value.message
+
+
+# ── grids of plain decimals: computed exactly from the typed digits ────────
+
+from fractions import Fraction  # noqa: E402
+
+from rotframe.parsing import is_bare_number, quantity_parser  # noqa: E402
+
+HEIGHT = quantity_parser(LENGTH)
+
+
+def heights(text: str):
+    return list(parse_sweep(text, "--height", HEIGHT))
+
+
+def heights_refused(text: str) -> str:
+    with pytest.raises(InputError) as caught:
+        parse_sweep(text, "--height", HEIGHT)
+    assert caught.value.option == "--height"
+    return caught.value.message
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("0:1:0.1", [k / 10 for k in range(11)]),            # 0.3, not 0.30000000000000004
+    ("-0.3:0.3:0.1", [k / 10 for k in range(-3, 4)]),    # negative decimals, exact too
+    ("0.3:-0.3:-0.1", [k / 10 for k in range(3, -4, -1)]),
+    ("0e-400:0.4:0.1", [k / 10 for k in range(5)]),      # an exponent of -400 is still exact
+])
+def test_a_grid_of_decimals_is_exact(text, expected):
+    assert heights(text) == expected
+    assert list(parse_sweep(text, "--lat", parse_latitude)) == expected  # latitudes alike
+
+
+def test_a_grid_past_the_exponent_bound_is_not_scaled_to_integers(monkeypatch):
+    # Beyond 10^±400 the typed decimals are not turned into integers (1e-999999999 would be
+    # scaled by a billion-digit power of ten): the grid is computed in floats instead.
+    scaled = []
+    original = parsing._scaled_integer
+
+    def spy(number, low):
+        scaled.append(low)
+        assert low >= -400, f"a grid scaled by 10^{-low}"
+        return original(number, low)
+
+    monkeypatch.setattr(parsing, "_scaled_integer", spy)
+    assert heights("0e-401:0.4:0.1") == [0.0, 0.1, 0.2, 0.1 * 3, 0.4]  # floats: 0.30000000000000004
+    assert heights("1e-999999999:1:0.5") == [0.0, 0.5, 1.0]
+    assert heights("0e500:1:0.5") == [0.0, 0.5, 1.0]
+    assert scaled == []
+    assert heights("0e-400:0.4:0.1") == [0.0, 0.1, 0.2, 0.3, 0.4] and scaled == [-400] * 3
+
+
+@pytest.mark.parametrize("text, expected", [
+    # STOP within 1e-9 of a step beyond the last grid point: on the grid (the typed rounding)
+    ("0:0.1000000001:0.1", [0.0, 0.1000000001]),         # exactly 1e-9 of a step beyond
+    ("0:0.10000000005:0.1", [0.0, 0.10000000005]),       # 5e-10 of a step beyond
+    ("0:0.101:0.1", [0.0, 0.1]),                         # 1e-2 of a step beyond: not reached
+    # STOP within 1e-9 of a step before the next grid point: that point is STOP
+    ("0:0.9999999999:0.1", [k / 10 for k in range(10)] + [0.9999999999]),  # exactly 1e-9 short
+    ("0:0.2999999999:0.15", [0.0, 0.15, 0.2999999999]),  # 1/1.5e9 of a step short
+    ("0:0.999:0.1", [k / 10 for k in range(10)]),        # 1e-2 of a step short: not reached
+])
+def test_a_grid_ends_on_a_stop_within_1e9_of_a_step(text, expected):
+    assert heights(text) == expected
+
+
+def test_a_stop_snapped_onto_the_grid_counts_toward_the_case_limit():
+    # 2 000 000 points from 0 to 1 999 999, and STOP 1e-10 short of one more: 2 000 001 cases
+    assert heights_refused("0:1999999.9999999999:1") == (
+        f"'0:1999999.9999999999:1' makes 2000001 cases; at most {MAX_CASES} are allowed")
+
+
+@pytest.mark.parametrize("text, shown", [
+    ("0:2000000:1", "2000001"),                  # the count itself
+    ("1:1000000000000:1", "about 1e12"),         # 10^12 cases: its order of magnitude
+    ("0:1000000000000:1", "about 1e12"),
+    ("0:2000000000000:1", "about 1e12"),
+    ("0:10000000000000:1", "about 1e13"),
+])
+def test_too_many_cases_are_counted_in_the_message(text, shown):
+    assert heights_refused(text) == f"{text!r} makes {shown} cases; at most {MAX_CASES} are allowed"
+
+
+def test_a_grid_with_a_unit_is_computed_in_50_digits():
+    # 29 significant digits: START is 1e-13 beyond a tie between two floats (2^52 + 0.5), so it
+    # reads as 2^52 + 1; rounded to 28 digits first it would read as 2^52. Every point is the
+    # typed decimal START + i·STEP rounded once to a float (Python's Decimal as the reference).
+    import decimal
+
+    start, stop = "4503599627370496.5000000000001", "4503599627370506.5000000000001"
+    with decimal.localcontext(decimal.Context(prec=80)):
+        expected = [float(decimal.Decimal(start) + i * decimal.Decimal("0.5")) for i in range(21)]
+    assert expected[:3] == [2.0 ** 52 + 1, 2.0 ** 52 + 1, 2.0 ** 52 + 2]
+    assert heights(f"{start}:{stop}:0.5 m") == expected
+    assert heights(f"{start}m:{stop}m:0.5m") == expected
+
+
+def test_a_grid_with_units_spelled_differently_is_stepped_in_floats():
+    # The exact grid needs one unit text for all three parts; "m" and "meter" are converted
+    # one by one and the grid is START + i·STEP in floats (the float path's 0.30000000000000004).
+    assert heights("0m:1meter:0.1m") == [i * 0.1 for i in range(10)] + [1.0]
+    assert heights("0m:1m:0.1m") == [k / 10 for k in range(11)]
+
+
+def test_hemisphere_letters_on_every_part_of_a_grid():
+    # every part ends in N or S: one common "unit" text that is no unit; read as latitudes
+    assert list(parse_sweep("10N:20N:5N", "--lat", parse_latitude)) == [10.0, 15.0, 20.0]
+    assert list(parse_sweep("10S:30S:10S", "--lat", parse_latitude)) == [-10.0, -20.0, -30.0]
+
+
+# ── plain numbers (the drag coefficient takes no unit) ─────────────────────
+
+@pytest.mark.parametrize("text, bare", [
+    ("9.8", True), ("-33.87", True), ("1e-05", True), (" 0.47 ", True), ("−2", True),
+    ("0." + "0" * 197 + "1", True),          # 200 characters: the longest value read
+    ("1" * 201, False),                      # 201: too long to be read at all
+    ("9.8 m", False), ("9.8m", False), ("x", False), ("", False), ("nan", False), ("1e", False),
+])
+def test_bare_numbers(text, bare):
+    assert is_bare_number(text) is bare
+
+
+# ── names outside the table: read by pint, from units.txt, in Decimals ─────
+
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+
+def fresh_pint(monkeypatch):
+    monkeypatch.setattr(parsing, "_registry", None)
+    monkeypatch.setattr(parsing, "_resolved", {})
+
+
+def test_names_outside_the_table_are_read_by_pint_exactly(monkeypatch):
+    fresh_pint(monkeypatch)
+    parsing._resolve("meter")  # loads the table
+    assert "kft" not in parsing._table
+    # 1 kft = 1000 international feet of 0.3048 m (exact by definition): 0.1 kft is 30.48 m,
+    # which a float factor (304.79999999999995) would miss
+    assert parse_quantity("0.1 kft", "--height", LENGTH) == 30.48
+    assert parse_quantity("2.5 Mm", "--height", LENGTH) == 2.5e6
+    registry = parsing.unit_registry()
+    assert parsing.unit_registry() is registry  # created once
+    assert parsing._import_pint_without_arrays() is sys.modules["pint"]
+    # With no usable table pint decides every name: only those of units.txt (pint's own
+    # definitions know the parsec; rotframe's do not).
+    fresh_pint(monkeypatch)
+    monkeypatch.setattr(parsing, "_table", {})
+    monkeypatch.setattr(parsing, "_table_names", None)
+    with pytest.raises(InputError) as caught:
+        parse_quantity("1 parsec", "--height", LENGTH)
+    assert "unknown unit 'parsec'" in caught.value.message
+    assert parse_quantity("0.1 kft", "--height", LENGTH) == 30.48
+
+
+PINT_PROBE = """
+import sys
+from rotframe import parsing
+value = parsing.parse_quantity("0.1 kft", "--height", parsing.LENGTH)
+print(sorted(m for m in ("pint", "numpy", "scipy") if m in sys.modules), value)
+"""
+
+
+def test_pint_is_loaded_without_numpy_for_a_name_outside_the_table():
+    done = subprocess.run([sys.executable, "-c", PINT_PROBE], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split() == ["['pint']", "30.48"]
+
+
+def test_the_regenerated_table_reads_units_txt_as_it_is_now(monkeypatch, tmp_path):
+    from decimal import Decimal
+
+    import pint
+
+    parsing.unit_registry()  # the registry already loaded knows none of the names added below
+    long_name = "abcdefghijklmnopqrstuvwxyzabcdefghijklmn"  # 40 characters: the longest name read
+    units = tmp_path / "units.txt"
+    units.write_text(open(parsing.DEFINITIONS_FILE, encoding="utf-8").read()
+                     + f"\n{long_name} = 2 * meter\n{long_name}o = 3 * meter\n", encoding="utf-8")
+    monkeypatch.setattr(parsing, "DEFINITIONS_FILE", str(units))
+    text = parsing._unit_table_text()
+    lines = text.splitlines()
+    assert lines[2] == f"# with pint {pint.__version__}; do not edit."
+    entries = {name: (Decimal(factor), dimension) for name, factor, dimension in
+               (line.split("\t") for line in lines if not line.startswith(("#", "@")))}
+    assert entries[long_name] == (2, "[length]=1")
+    assert long_name + "s" not in entries and long_name + "o" not in entries  # 41 characters: not handed over
+    assert entries["ft"] == (Decimal("0.3048"), "[length]=1") and entries["meters"] == (1, "[length]=1")
+    assert lines[3] == f"@source {parsing._crc(str(units))}"
+
+
+# ── the budget: numbers computed exactly, and the estimate of SymPy's terms ─
+
+from rotframe.expression import Counter  # noqa: E402
+
+
+def sympy_terms(text: str) -> int:
+    """Terms of SymPy's own expansion of the potential (the independent count)."""
+    import sympy as sp
+
+    return len(sp.Add.make_args(sp.expand(parse_potential(text))))
+
+
+@pytest.mark.parametrize("text, exact, approx", [
+    ("2*3", 6, 6.0), ("3/1", 3, 3.0), ("-1/3", Fraction(-1, 3), -1 / 3),
+    ("pi*2", None, 2 * math.pi), ("pi/2", None, math.pi / 2), ("-pi", None, -math.pi), ("pi+1", None, math.pi + 1),
+    ("1e50", 10 ** 50, 1e50), ("1e-120", Fraction(1, 10 ** 120), 1e-120),  # the bounds themselves
+    ("1+1e-120", 1 + Fraction(1, 10 ** 120), 1.0),  # numerator and denominator of 399 bits: allowed
+])
+def test_numbers_are_computed_exactly_when_rational(text, exact, approx):
+    info = budget(text)
+    assert info.exact == exact and info.approx == pytest.approx(approx, rel=1e-15, abs=0)
+
+
+@pytest.mark.parametrize("text, reason", [
+    ("10+1e-120", "a number with more than 120 digits"),  # numerator 10^121 + 1: 402 bits
+    ("1e-100*1e-100*1e50*1e50", "a number with more than 120 digits"),  # 1e-200 on the way
+    ("1e50*10", "a number larger than 1e+50"), ("1e50+1e50", "a number larger than 1e+50"),
+    ("pi*1e50/1e50", "a number larger than 1e+50"),  # a partial product beyond the bound
+    ("1/(2-2)", "a division by zero"), ("x/(2-2)", "a division by zero"),
+])
+def test_numbers_beyond_the_bounds_are_refused(text, reason):
+    assert budget_refused(text).startswith(reason + "; accepted: ")
+
+
+def test_a_number_with_too_many_digits_is_refused_naming_the_option():
+    for text in ("1e-121", "x + 1e-121"):
+        with pytest.raises(InputError) as caught:
+            parse_potential(text, "--V")
+        assert caught.value.option == "--V"
+        assert caught.value.message.startswith("a number with more than 120 digits; accepted: ")
+
+
+@pytest.mark.parametrize("text, terms", [
+    ("x^4", 1), ("x^-2", 1), ("x^y", 1), ("sin(x)", 1), ("x+1", 2), ("(x+y+z)^1", 3), ("(x+y)^4", 5),
+    ("(x+y)*(x+z)", 4), ("(x+y+z)^5*(a+b+c)^5", 441), ("(x+y+z)^30", 496),
+])
+def test_the_term_estimate_is_sympys_count_where_nothing_cancels(text, terms):
+    assert budget(text).terms == terms == sympy_terms(text)
+
+
+def test_the_term_estimate_bounds_sympys_count():
+    assert budget("r^2").terms == 6 >= sympy_terms("r^2")  # r counts as x² + y² + z²
+    assert budget("(x+y+z)^5*(x+y+z)^5").terms == 441 >= sympy_terms("(x+y+z)^5*(x+y+z)^5")
+
+
+@pytest.mark.parametrize("text, estimate", [
+    # Hand-computed from the rules in check_budget: a sum's terms add up and its work is its
+    # children's plus its terms; a power of a sum has C(n + k − 1, k) terms (work: the base's
+    # plus those); a function's argument is expanded and squared into the work; a denominator
+    # adds its terms to the work; a^b with a symbolic b adds both sides' terms; the estimate is
+    # max(3 · terms, work).
+    ("(x+y+z)^31", 1584),              # 3 · C(33, 2) = 3 · 528
+    ("exp((x+y+z)^8)", 2073),          # (3 + 45) + 45²
+    ("exp((x+y+z)^8+1)", 2210),        # ((3 + 45) + 0 + 46) + 46²
+    ("x/(x+y+z)^40", 1726),            # (3 + 861) + 861 + 1
+    ("(x+y+z+a+b)^-20", 10631),        # 5 + C(24, 4): the denominator is expanded too
+    ("x^((x+y+z+a+b)^-20)", 10633),    # 0 + 10631 + 1 + 1
+    ("(x+y+z+m+g+k+G+M+R+a+b+c)^100", 3 * 10 ** 12),  # C(111, 100) terms, capped at 10^12
+    ("(x+y+z)^98*(x+y+z)^98*(x+y+z)^98*(x+y+z)^98", 3 * 10 ** 12),  # 4950^4, capped at 10^12
+])
+def test_the_term_estimate_in_the_refusal(text, estimate):
+    assert budget_refused(text).startswith(f"it would expand to about {estimate} terms; accepted: ")
+
+
+def test_the_estimate_at_the_limit_is_accepted():
+    assert budget("(x+y+z)^30").terms * 3 == 1488  # under 1500
+    assert budget("x/(x+y+z)^30").work == (3 + 496) + 496 + 1
+
+
+@pytest.mark.parametrize("text", [
+    "sin(cos(tan(exp(x)+x)))", "sin(cos(tan(exp(x)*x)))", "sin(cos(tan(exp(x)^2)))", "sin(cos(tan(exp(x)^-1)))",
+    "sin(cos(tan(x^y)))",  # a^b with a symbolic b counts as a function (its derivative has log a)
+])
+def test_functions_nest_through_sums_products_and_powers(text):
+    assert budget_refused(text).startswith("functions nested more than 3 deep")
+    assert budget(text[len("sin("):-1]).functions == 3  # one level less: accepted
+
+
+def test_a_symbolic_power_is_one_function_deep():
+    assert budget("x^y").functions == 1 and budget("sin(cos(x^y))").functions == 3
+    assert budget("sin(x^-2)").functions == 1
+
+
+def test_the_budget_counts_one_step_per_node():
+    counter = Counter()
+    check_budget(parse_tree("x + y*z"), "--potential", counter)  # add, x, mul, y, z
+    assert counter.steps == 5
+
+
+# ── the potential's grammar: messages, options, and the work it counts ────
+
+from rotframe.expression import tokens  # noqa: E402
+
+
+def tree_refused(text: str) -> str:
+    with pytest.raises(InputError) as caught:
+        parse_tree(text, "--V")
+    assert caught.value.option == "--V"
+    return caught.value.message
+
+
+LONG_40 = "x" + "+x" * 19 + "+"    # 40 characters: quoted whole
+LONG_41 = "x" + "+x" * 19 + " +"   # 41: cut to 37 and "..."
+
+
+@pytest.mark.parametrize("text, message", [
+    ("sin x", "expected '(', found 'x' in 'sin x'"),
+    ("sin(x", "expected ')' at the end of 'sin(x'"),
+    ("sin(x(", "expected ')', found '(' in 'sin(x('"),
+    ("(x", "expected ')' at the end of '(x'"),
+    ("(x y", "expected ')', found 'y' in '(x y'"),
+    ("x+", "expected more at the end of 'x+'"),
+    ("x)", "unexpected ')' in 'x)'"),
+    (LONG_40, f"expected more at the end of {LONG_40!r}"),
+    (LONG_41, f"expected more at the end of {LONG_41[:37] + '...'!r}"),
+])
+def test_grammar_errors_say_what_was_expected_where(text, message):
+    assert tree_refused(text) == message
+
+
+@pytest.mark.parametrize("text, start", [
+    ("x$", "unexpected '$'; accepted: numbers, x y z"),
+    ("x+$abcdefghijklmnop", "unexpected '$abcdefghijk'; accepted: "),  # twelve characters shown
+    ("   ", "empty; accepted: numbers, x y z"),
+    ("foo", "unknown name 'foo'; accepted: numbers, x y z"),
+    ("*x", "unexpected '*' in '*x'; accepted: numbers, x y z"),
+    ("1e-121", "a number with more than 120 digits; accepted: "),
+    ("x" + "+x" * 200, "longer than 400 characters; accepted: "),
+])
+def test_grammar_refusals_name_the_option_and_what_is_accepted(text, start):
+    assert tree_refused(text).startswith(start)
+
+
+def test_the_length_limit_is_400_characters():
+    text = "x" + "+x" * 199 + " "  # 400 characters
+    assert len(text) == 400 and parse_tree(text)[0] == "add"
+
+
+def test_signs_and_operators_build_the_right_numbers():
+    assert budget("2+3").exact == 5 and budget("2-3").exact == -1 and budget("+2").exact == 2
+    assert budget("6/3*2").exact == 4 and budget("-2").exact == -2
+    import sympy as sp
+    from rotframe.core.symbolic import X
+
+    assert parse_potential("+x") == X and parse_potential("-x") == -X
+
+
+def test_a_call_counts_one_level_of_nesting():
+    assert parse_tree("sin(" + "(" * 39 + "x" + ")" * 39 + ")")[0] == "call"  # 40 deep: allowed
+    assert tree_refused("sin(" + "(" * 40 + "x" + ")" * 40 + ")").startswith("nested more than 40 deep")
+
+
+def test_the_reader_counts_one_step_per_token_and_per_rule():
+    # "x": one token scanned, one taken, and expression, term, unary, power, atom entered: 7
+    counter = Counter()
+    assert counter.steps == 0
+    parse_tree("x", "--V", counter)
+    assert counter.steps == 7
+    # "x+y": 3 scanned, 3 taken, expression once, term, unary, power and atom twice each: 15
+    counter = Counter()
+    parse_tree("x+y", "--V", counter)
+    assert counter.steps == 15
+    assert tokens("x+y") == [("name", "x"), ("op", "+"), ("name", "y")]  # no counter: none counted
+
+
+def test_the_term_limit_itself_is_accepted():
+    text = "(x+y+z+a+b)*(x+y+z)^3*(a+b+c)^3"  # 5 · 10 · 10 = 500 terms: an estimate of 1500
+    assert budget(text).terms == 500
+
+
+# ── a latitude, longitude pair pasted from a map ───────────────────────────
+
+def lat_list(text: str):
+    return list(parse_sweep(text, "--lat", parse_latitude))
+
+
+@pytest.mark.parametrize("text, longitude", [
+    ("90,100", True),        # the pole and a longitude of 100°
+    ("45,90.5", True), ("45.5,180", True),
+    ("90.5,100", False),     # the first is no latitude: it is refused as one
+    ("45.5,180.5", False),   # beyond any longitude: refused as a latitude
+])
+def test_a_second_number_beyond_the_pole_is_called_a_longitude(text, longitude):
+    message = refused(text)
+    assert ("a longitude; give the latitude alone" in message) is longitude
+    if not longitude:
+        assert "is beyond the pole" in message
+
+
+def test_a_latitude_of_90_and_a_second_one_are_two_latitudes():
+    assert lat_list("45,90") == [45.0, 90.0]
+    assert lat_list("48.85,2.35") == [48.85, 2.35]  # two decimals: a sweep's, not a map's
+
+
+@pytest.mark.parametrize("text, marked", [
+    ("48.856,2.350", "48.856N,2.350N"),       # Paris, three decimals each: a map's
+    ("48.8566, 2.3522", "48.8566N,2.3522N"),
+    ("-33.925,18.424", "33.925S,18.424N"),    # Cape Town: south, east
+    ("+48.856,-2.352", "48.856N,2.352S"),
+])
+def test_a_map_pair_is_refused_with_the_hemispheres_to_mark(text, marked):
+    message = refused(text)
+    assert "looks like a latitude, longitude pair from a map" in message
+    assert message.endswith(f"mark their hemispheres ({marked})")
