@@ -452,21 +452,10 @@ class TestPlatformLimits:
 class TestStationFields:
     @pytest.mark.parametrize("radius, omega, height", [(100.0, 0.3, 20.0), (250.0, 0.2, 150.0)])
     def test_every_geometric_field_against_the_integrated_fall(self, radius, omega, height):
-        from scipy.integrate import solve_ivp as ivp
+        from test_core_platform import integrate_rotating  # mln22's equation in the rotating frame, DOP853
 
         r = radius - height
-
-        def rhs(_t, s):
-            x, y, vx, vy = s
-            return [vx, vy, 2 * omega * vy + omega * omega * x, -2 * omega * vx + omega * omega * y]
-
-        def floor(_t, s):
-            return s[0] ** 2 + s[1] ** 2 - radius**2
-
-        floor.terminal, floor.direction = True, 1
-        sol = ivp(rhs, (0.0, 100.0), [r, 0.0, 0.0, 0.0], method="DOP853", rtol=1e-12, atol=1e-12 * radius,
-                  events=floor)
-        t, (x, y) = sol.t_events[0][0], sol.y_events[0][0][:2]
+        t, x, y = integrate_rotating(omega, (r, 0.0), (0.0, 0.0), radius)
         result = platform.station(radius, omega, height)
         assert result.fall_time_s == pytest.approx(t, rel=1e-9)
         assert result.release_radius_m == r and result.ground_speed_m_s == pytest.approx(omega * r, rel=1e-15)

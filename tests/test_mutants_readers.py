@@ -14,10 +14,11 @@ from rotframe.errors import InputError
 from rotframe.parsing import LENGTH, MAX_CASES, parse_latitude, parse_quantity, parse_sweep
 
 
-def refused(text: str) -> str:
+def refused(text: str, flag: str = "--lat", kind=parse_latitude) -> str:
+    """The message of the refusal of ``text`` as a sweep of ``flag``, which it must name."""
     with pytest.raises(InputError) as caught:
-        parse_sweep(text, "--lat", parse_latitude)
-    assert caught.value.option == "--lat"
+        parse_sweep(text, flag, kind)
+    assert caught.value.option == flag
     return caught.value.message
 
 
@@ -294,10 +295,7 @@ def heights(text: str):
 
 
 def heights_refused(text: str) -> str:
-    with pytest.raises(InputError) as caught:
-        parse_sweep(text, "--height", HEIGHT)
-    assert caught.value.option == "--height"
-    return caught.value.message
+    return refused(text, "--height", HEIGHT)
 
 
 @pytest.mark.parametrize("text, expected", [
