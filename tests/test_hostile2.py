@@ -341,8 +341,10 @@ _SIGNAL_PROBE = """
 import os, signal, sys
 from matplotlib.figure import Figure
 name, ignore = sys.argv[1], sys.argv[2] == "ignore"
-if ignore:
-    signal.signal(getattr(signal, name), signal.SIG_IGN)
+# the disposition a program started from a shell has (set here: under nohup, SIGHUP would arrive
+# ignored already); for SIGINT that is Python's own KeyboardInterrupt handler
+default = signal.default_int_handler if name == "SIGINT" else signal.SIG_DFL
+signal.signal(getattr(signal, name), signal.SIG_IGN if ignore else default)
 real = Figure.savefig
 def savefig(self, target, **kwargs):
     real(self, target, **kwargs)  # the temporary file is written, then the signal arrives
