@@ -20,12 +20,16 @@ settings.load_profile("rotframe")
 import pytest  # noqa: E402
 
 
-@pytest.fixture(autouse=bool(os.environ.get("MUTANT_UNDER_TEST")))
+@pytest.fixture(autouse=True)
 def _cold_reader_caches():
-    """Under mutation testing only (mutmut sets MUTANT_UNDER_TEST): the unit reader's table and
-    Decimal context, the names and kinds' units it resolved, are built on first use and kept, so in mutmut's forked workers, warmed by
-    the unmutated run, a mutant in the code that builds them would never run. Dropped before
-    each test they are rebuilt by the code under test (pint's registry is kept: it is pint's)."""
+    """Under mutation testing only (mutmut sets MUTANT_UNDER_TEST, in its forked workers after
+    this file is read): the unit reader's table, Decimal context and the names and kinds' units
+    it resolved are built on first use and kept, so in workers warmed by the unmutated run a
+    mutant in the code that builds them would never run. Dropped before each test, they are
+    rebuilt by the code under test (pint's registry is kept: it is pint's)."""
+    if not os.environ.get("MUTANT_UNDER_TEST"):
+        yield
+        return
     import rotframe.parsing as parsing
 
     parsing._table = parsing._table_prefixes = parsing._table_names = None
