@@ -38,7 +38,12 @@ from bisect import bisect_right
 from collections import namedtuple
 
 from ._backend import InvalidInput, ScalarMath
+# At module level, not in the functions: the derivatives run thousands of times a flight, and
+# an import statement there cost a single shot a quarter of its time.
+from .atmosphere import (_BASES, _LAPSE, _R_SPECIFIC, CEILING_M, HYDROSTATIC_K_M, Profile, check_site, sound_speed,
+                         viscosity)
 from .constants import EARTH_MEAN_RADIUS_M, EARTH_ROTATION_RATE_RAD_S, STANDARD_GRAVITY_M_S2
+from .drag import G1_TABLE, G7_TABLE, morrison_cd_times_speed
 
 __all__ = ["SPHERE", "CONSTANT_CD", "G1", "G7", "LANDED", "NOT_LANDED", "ABOVE_CEILING", "OUT_OF_REACH", "Body",
            "Air", "sphere_body", "DropInAir", "LaunchInAir", "AirTrajectory", "drop_in_air", "launch_in_air",
@@ -217,7 +222,6 @@ def _check(np, name, value, ok, accepted, shape):
 
 
 def _check_body_air(np, shape, law, d, m, cd, bc, alt, temp, pres, wind, wind_from):
-    from .atmosphere import check_site
 
     known = np.isin(law, _LAWS)
     _check(np, "drag_law", law, known, "SPHERE (1), CONSTANT_CD (2), G1 (3) or G7 (4)", shape)
@@ -243,7 +247,6 @@ class _Problem:
     def __init__(self, np, lat, g, w, radius, r0, v0, law, d, m, cd, bc, alt, temp, pres, wind, wind_from,
                  kinds, shape):
         from . import sphere
-        from .atmosphere import CEILING_M, Profile
         from .frame import latitude_sincos
 
         self.np = np
@@ -286,8 +289,6 @@ class _Problem:
             st.k = full(area * (cd if law == CONSTANT_CD else 1.0))
             st.d = full(d)
         else:
-            from .constants import LB_PER_IN2_IN_KG_M2  # noqa: F401  (documented unit)
-            from .drag import G1_TABLE, G7_TABLE
 
             st.k = full(np.pi / (8.0 * bc))
             st.d = full(0.0 * bc)
@@ -365,8 +366,6 @@ def _accel(xp, st, x, yy, z, vx, vy, vz):
     need_mu = law in (SPHERE, CONSTANT_CD)
     _temp, rho, mu, a_sound = _air_state(xp, st.atm, alt, need_mu)
     if law == SPHERE:
-        from .drag import morrison_cd_times_speed
-
         dd = st.k * rho * morrison_cd_times_speed(xp, speed, mu / (rho * st.d))
     elif law == CONSTANT_CD:
         dd = st.k * rho * speed
@@ -383,8 +382,6 @@ def _accel(xp, st, x, yy, z, vx, vy, vz):
 def _air_state(xp, atm, h, need_mu=True):
     """(T, ρ, μ, a) at altitude h (the third layer continued above 32 km: the
     caller stops a case there); μ is None unless ``need_mu``."""
-    from .atmosphere import _BASES, _LAPSE, HYDROSTATIC_K_M, _R_SPECIFIC, sound_speed, viscosity
-
     if xp is ScalarMath:
         if h < _BASES[1]:
             temp = atm.t0 + _LAPSE[0] * h
@@ -562,7 +559,6 @@ def _run(problem, max_steps=None, record=False, apex=False, rtol=None):
     apex_h = np.maximum(zeta[0], 0.0)
     apex_found = np.zeros(n, dtype=bool)
     rate = problem.height_rate(st_all, y[:3], y[3:]) if apex else None
-    from .atmosphere import CEILING_M
 
     records = [(t.copy(), y.copy(), f_y.copy())] if record else None
     # The steps holding each flight's landing and each case's apex (y0, f0, y1, f1, h).
@@ -602,7 +598,7 @@ def _run(problem, max_steps=None, record=False, apex=False, rtol=None):
         if knots is not None:
             # As the scalar path: a step across a table knot is retaken to end there.
             frac = _knot_fractions(np, knots, mach_prev[active], aux[2][0])
-            retake = ok & (frac > 1e-3) & (frac < 0.9)
+            retake = ok & (frac > _KNOT_AT_START) & (frac < _KNOT_AT_END)
             ok = ok & ~retake
             factor = np.where(retake, frac * _KNOT_PAST, factor)
         acc = np.flatnonzero(ok)
@@ -840,6 +836,15 @@ def _peak_scalar(p, h, y0, f0, y1, f1, measure):
 #: step is accepted anyway): the same precision against DOP853 (tests, and
 #: 3e-10 s on flight times against a run at rtol 1e-13), half the steps.
 _KNOT_PAST = 1.03
+#: A step that crosses a knot before _KNOT_AT_START or after _KNOT_AT_END of its
+#: length is accepted, not retaken (the kink then spans a sliver of the step, which its error estimate
+#: judges like any other). From the start: a step aimed past a knot that still
+#: ends a hair short of it would otherwise be followed by a retake a thousandth
+#: of its length and several steps to grow back; accepting up to 2 % took 15 %
+#: fewer steps on six G7 shots, their ranges, times and drifts within 1e-9 of
+#: a run at rtol 1e-13.
+_KNOT_AT_START = 0.02
+_KNOT_AT_END = 0.9
 
 
 def _knot_fractions(np, knots, m0, m1):
@@ -890,7 +895,6 @@ def _run_scalar(problem, case, max_steps, record, apex, rtol):
 def _integrate_scalar(flights, ys, ceiling, max_steps, record, apex, rtol):
     """:func:`_run` for ONE case with plain floats (no NumPy per step: a single
     shot is then several times faster). The same formulas, steps and stops."""
-    from .atmosphere import CEILING_M
 
     nf = len(flights)
     speed0 = math.sqrt(sum(v * v for v in ys[0][3:]))
@@ -937,7 +941,7 @@ def _integrate_scalar(flights, ys, ceiling, max_steps, record, apex, rtol):
         ok = e <= 1.0 and not bad_first
         if knots and ok:
             frac = _knot_fraction(knots, mach_prev, res[0][5])
-            if 1e-3 < frac < 0.9:
+            if _KNOT_AT_START < frac < _KNOT_AT_END:
                 h *= frac * _KNOT_PAST  # retake the step to end just past the knot
                 continue
         e_safe = e if math.isfinite(e) else 1e10
@@ -1142,7 +1146,6 @@ def _scalar_flights(kinds, lat, g, w, radius, body, air):
     one-liner then never imports it)."""
     from . import sphere
     from ._backend import require, require_finite
-    from .atmosphere import CEILING_M, Profile, check_site
     from .frame import latitude_sincos
 
     law, d, m, cd, bc = (float(v) for v in body)
@@ -1173,12 +1176,10 @@ def _scalar_flights(kinds, lat, g, w, radius, body, air):
     atm.g1, atm.g2 = profile.g_base[1], profile.g_base[2]
     atm.log_p0 = profile.log_p0
     if law in (SPHERE, CONSTANT_CD):
-        from .drag import G7_TABLE as table  # unused by these laws
-
+        table = G7_TABLE  # unused by these laws
         k = math.pi * d * d / (8.0 * m) * (cd if law == CONSTANT_CD else 1.0)
         diameter = d
     else:
-        from .drag import G1_TABLE, G7_TABLE
 
         table = G1_TABLE if law == G1 else G7_TABLE
         k, diameter = math.pi / (8.0 * bc), 0.0
@@ -1204,8 +1205,6 @@ def _terminal_speed_scalar(p):
     def excess(v):
         _t, rho, mu, a_s = _air_state(ScalarMath, p.atm, p.h_site)
         if p.law == SPHERE:
-            from .drag import morrison_cd_times_speed
-
             dd = p.k * rho * morrison_cd_times_speed(ScalarMath, v, mu / (rho * p.d))
         elif p.law == CONSTANT_CD:
             dd = p.k * rho * v
@@ -1545,8 +1544,6 @@ def terminal_speed(drag_law, diameter_m, mass_kg, cd, bc_kg_m2, g_m_s2=STANDARD_
     (the lowest such speed: a sphere's drag crisis can make more than one)."""
     import numpy as np
 
-    from .atmosphere import Profile, sound_speed, viscosity
-    from .drag import G1_TABLE, G7_TABLE, morrison_cd_times_speed
 
     air = Air(*air)
     shape, flat = _broadcast_inputs(np, (drag_law, diameter_m, mass_kg, cd, bc_kg_m2, g_m_s2, *air[:3]))
