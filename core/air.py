@@ -809,6 +809,13 @@ def _land_scalar(p, h, y0, f0, y1, f1):
     return tau, y_t
 
 
+#: Golden-section iterations for a top inside a step: the bracket shrinks to
+#: 0.618³² = 2e-7 of the step, and a smooth maximum's value is then off by
+#: ½|z''|(2e-7 h)² ≈ 2e-13 h² m (|z''| ≈ g): 2e-9 m for a 100 s step. The 60
+#: used before (0.618⁶⁰ = 3e-13) cost a single G7 shot 2 % of its time.
+_PEAK_ITERATIONS = 32
+
+
 def _peak_scalar(p, h, y0, f0, y1, f1, measure):
     """:func:`_peak_in_step` for one flight's step, in plain floats."""
     golden = (math.sqrt(5.0) - 1.0) / 2.0
@@ -816,7 +823,7 @@ def _peak_scalar(p, h, y0, f0, y1, f1, measure):
     lo, hi = 0.0, 1.0
     a, b = hi - golden * (hi - lo), lo + golden * (hi - lo)
     fa_, fb_ = at(a), at(b)
-    for _ in range(60):
+    for _ in range(_PEAK_ITERATIONS):
         if fa_ >= fb_:
             hi, b, fb_ = b, a, fa_
             a = hi - golden * (hi - lo)
@@ -1084,7 +1091,7 @@ def _peak_in_step(np, sub, h, y0, f0, y1, f1, measure):
     at = lambda th: measure(np, sub, *_hermite(np, th, h, y0, f0, y1, f1))  # noqa: E731
     a, b = hi - golden * (hi - lo), lo + golden * (hi - lo)
     fa_, fb_ = at(a), at(b)
-    for _ in range(60):
+    for _ in range(_PEAK_ITERATIONS):
         left = fa_ >= fb_
         hi, lo = np.where(left, b, hi), np.where(left, lo, a)
         a, b = np.where(left, hi - golden * (hi - lo), b), np.where(left, a, lo + golden * (hi - lo))
