@@ -1395,7 +1395,10 @@ def elevation_for_distance(distance_m, speed_m_s, azimuth_deg, lat_deg, g_m_s2=S
             return _ranges_no_rotation(np, ang, sp[cases], az[cases], pick2(site_), pick2(b_), pick2(a_), law, shape,
                                        rtol)
 
-        return _solve_elevation(np, rng, x, lofted)
+        # The vacuum's flat-Earth elevation for x, a first guess for a flat shot (NaN beyond its reach).
+        reach = site_[1] * x / (sp * sp)
+        guess = np.where(reach <= 1.0, 0.5 * np.degrees(np.arcsin(np.minimum(reach, 1.0))), np.nan)
+        return _solve_elevation(np, rng, x, lofted, guess)
 
     angle, status = _by_law(np, b[0], solve, n)
     return tuple(_scalar_out(shape, scalar, (angle, status)))
@@ -1404,12 +1407,40 @@ def elevation_for_distance(distance_m, speed_m_s, azimuth_deg, lat_deg, g_m_s2=S
 _GRID = 12  # elevations tried at once per case to bracket the solution
 
 
-def _solve_elevation(np, rng, x, lofted):
-    """The elevation whose range is x: a grid of elevations (one vectorized
-    run) brackets it, the greatest reach is refined by a parabola through the
-    grid's best three (then golden section where the grid cannot tell), and
-    Illinois (regula falsi) on the bracket finishes."""
+def _solve_elevation(np, rng, x, lofted, guess=None):
+    """The elevation whose range is x: for the low solution, two flights from
+    ``guess`` (the vacuum's elevation) bracket it where they can; otherwise a
+    grid of elevations (one vectorized run) brackets it, the greatest reach is
+    refined by golden section where the grid cannot tell, and Illinois (regula
+    falsi) on the bracket finishes."""
     k = x.size
+    cols = np.arange(k)
+    pre = np.zeros(k, dtype=bool)
+    if not lofted and guess is not None:
+        # A flat shot: in still air the vacuum's elevation falls short (drag only shortens a
+        # flight), and the elevation that would carry x if the range grew as its square root
+        # (a flat shot's drop grows at least as the square of its range) passes x. Two flights at full precision (a flight's steps are
+        # set by the drag table's knots, not by the tolerance) bracket the root, and Illinois
+        # starts from them: about half the flights of the grid's way, whose first elevation
+        # (6.9°) is a long flight for a flat shot. A guess that does not bracket (wind, a body
+        # so light that the guess is beyond its greatest reach) leaves the case to the grid.
+        # Range grows with elevation up to the greatest reach, so the root in [a0, a1] is the
+        # lowest one: a1 > a0 with r(a1) ≥ x > r(a0) puts a0 below the greatest reach.
+        first = np.flatnonzero(np.isfinite(guess))
+        if first.size:
+            a0 = np.clip(guess[first], 1e-3, 30.0)
+            r0 = rng(a0, first)[0]
+            short = np.isfinite(r0) & (r0 > 0) & (r0 < x[first])
+            a1 = np.minimum(a0 * (x[first] / np.where(short, r0, 1.0)) ** 2, 45.0)
+            second = first[short]
+            if second.size:
+                r1 = rng(a1[short], second)[0]
+                hit = np.isfinite(r1) & (r1 >= x[second])
+                pre[second[hit]] = True
+                pre_lo, pre_hi = np.full(k, np.nan), np.full(k, np.nan)
+                pre_flo, pre_fhi = np.full(k, np.nan), np.full(k, np.nan)
+                pre_lo[second], pre_hi[second] = a0[short], a1[short]
+                pre_flo[second], pre_fhi[second] = np.log(r0[short] / x[second]), np.log(r1 / x[second])
     grid = np.linspace(0.0, 90.0, _GRID + 2)[1:-1]  # open interval: no zero-length flight
     # The grid only brackets: a looser tolerance (the bracket is then checked at
     # full precision). Its elevations are flown in order (from the lowest for
@@ -1418,7 +1449,7 @@ def _solve_elevation(np, rng, x, lofted):
     # shot flies one or two grid elevations, not the long lofted ones). An
     # elevation not flown counts as not reaching x.
     r_grid = np.full((_GRID, k), -np.inf)
-    open_ = np.ones(k, dtype=bool)
+    open_ = ~pre
     for j in (range(_GRID - 1, -1, -1) if lofted else range(_GRID)):
         cases = np.flatnonzero(open_)
         if not cases.size:
@@ -1427,13 +1458,12 @@ def _solve_elevation(np, rng, x, lofted):
         r_grid[j, cases] = np.where(np.isfinite(r_j), r_j, -np.inf)
         open_[cases] = ~(r_grid[j, cases] >= x[cases])
     best = np.argmax(r_grid, axis=0)
-    cols = np.arange(k)
     # The greatest reach: golden section between the best point's neighbours.
     lo = grid[np.maximum(best - 1, 0)]
     hi = grid[np.minimum(best + 1, _GRID - 1)]
     lo = np.where(best == 0, 1e-6, lo)
     hi = np.where(best == _GRID - 1, 90.0 - 1e-9, hi)
-    need = r_grid[best, cols] < x  # the grid does not reach x: is the true maximum enough?
+    need = (r_grid[best, cols] < x) & ~pre  # the grid does not reach x: is the true maximum enough?
     reach = r_grid[best, cols].copy()
     top = grid[best].copy()
     if need.any():
@@ -1454,7 +1484,7 @@ def _solve_elevation(np, rng, x, lofted):
             a, b = new_a, new_b
         reach[idx] = np.maximum(ra, rb)
         top[idx] = np.where(ra >= rb, a, b)
-    status = np.where(np.isfinite(reach) & (x <= reach), LANDED, OUT_OF_REACH).astype(np.int8)
+    status = np.where(pre | (np.isfinite(reach) & (x <= reach)), LANDED, OUT_OF_REACH).astype(np.int8)
     # The bracket: the grid points on either side of the crossing (first one
     # going up for the low solution, last one coming down for the lofted).
     above = r_grid >= x[None, :]
@@ -1468,25 +1498,41 @@ def _solve_elevation(np, rng, x, lofted):
         has = above.any(0)
         hi_a = np.where(has, grid[first], top)
         lo_a = np.where(has & (first > 0), grid[np.maximum(first - 1, 0)], 1e-6)
-    ok = np.flatnonzero(status == LANDED)
     ang = np.full(k, np.nan)
+    # The range to 1e-11 of itself (the integration's own precision is ~1e-10).
+    ok = np.flatnonzero((status == LANDED) & ~pre)
     if ok.size:
-        # The range to 1e-11 of itself (the integration's own precision is ~1e-10).
         ang[ok] = _illinois(np, lambda th: rng(th, ok)[0] - x[ok], lo_a[ok], hi_a[ok], ftol=1e-11 * x[ok])
+    ok = np.flatnonzero(pre)
+    if ok.size:
+        # In log(range) against log(elevation), nearly a straight line for a flat shot
+        # (range ~ elevation^p): regula falsi then needs a few steps, not seven.
+        ang[ok] = np.exp(_illinois(np, lambda u: np.log(rng(np.exp(u), ok)[0] / x[ok]), np.log(pre_lo[ok]),
+                                   np.log(pre_hi[ok]), ftol=1e-11, f_ends=(pre_flo[ok], pre_fhi[ok])))
     return ang, status
 
 
-def _illinois(np, fun, lo, hi, iterations=60, ftol=None):
-    """A root of fun in [lo, hi] (fun(lo), fun(hi) of opposite signs or zero);
-    stops where |fun| ≤ ftol (an array) or the bracket is at rounding."""
-    f_lo, f_hi = fun(lo), fun(hi)
+def _illinois(np, fun, lo, hi, iterations=60, ftol=None, f_ends=None):
+    """A root of fun in [lo, hi] (fun(lo), fun(hi) of opposite signs or zero,
+    given as ``f_ends`` when known); stops where |fun| ≤ ftol (an array) or
+    the bracket is at rounding. Each step is the secant through the last two
+    points where it falls inside the bracket (superlinear, as Dekker's
+    method), else Illinois's modified regula falsi (which keeps the bracket
+    shrinking from both sides)."""
+    f_lo, f_hi = f_ends if f_ends is not None else (fun(lo), fun(hi))
     side = np.zeros(lo.shape, dtype=np.int8)
     ang = lo.copy()
+    prev, f_prev, cur, f_cur = hi, f_hi, lo, f_lo
     for _ in range(iterations):
         den = f_hi - f_lo
-        ang = np.where(den != 0, (lo * f_hi - hi * f_lo) / np.where(den != 0, den, 1.0), 0.5 * (lo + hi))
-        ang = np.clip(ang, np.minimum(lo, hi), np.maximum(lo, hi))
+        falsi = np.where(den != 0, (lo * f_hi - hi * f_lo) / np.where(den != 0, den, 1.0), 0.5 * (lo + hi))
+        den = f_cur - f_prev
+        secant = cur - f_cur * (cur - prev) / np.where(den != 0, den, 1.0)
+        bottom, top = np.minimum(lo, hi), np.maximum(lo, hi)
+        inside = (den != 0) & (secant > bottom) & (secant < top)
+        ang = np.clip(np.where(inside, secant, falsi), bottom, top)
         fm = fun(ang)
+        prev, f_prev, cur, f_cur = cur, f_cur, ang, fm
         same_lo = np.sign(fm) == np.sign(f_lo)
         f_hi = np.where(same_lo & (side == 1), 0.5 * f_hi, f_hi)
         f_lo = np.where(~same_lo & (side == -1), 0.5 * f_lo, f_lo)

@@ -183,6 +183,30 @@ def test_elevation_for_distance_lands_there():
     assert air.launch_in_air(80.0, high, 0.0, 10.0, body=LEAD_BALL).range_air_m == pytest.approx(300.0, rel=1e-10)
 
 
+def test_a_flat_shot_is_zeroed_from_the_vacuum_elevation(monkeypatch):
+    """`launch --distance` for a rifle: two flights from the vacuum's elevation bracket the
+    root and secant steps finish it: 7 flights where the grid's way (its first elevation
+    6.9°, then the root sought across [0, 6.9°]) flies 11; the same, lowest, elevation."""
+    flights = []
+    real = air._run_cases
+
+    def counting(prob, **kw):
+        flights.append(prob.v0[0].size)
+        return real(prob, **kw)
+
+    monkeypatch.setattr(air, "_run_cases", counting)
+    x = np.array([300.0, 1000.0, 1200.0])
+    ang, status = air.elevation_for_distance(x, 800.0, 90.0, 45.0, body=BULLET)
+    assert (status == air.LANDED).all() and len(flights) <= 7
+    solve = air._solve_elevation
+    monkeypatch.setattr(air, "_solve_elevation", lambda np_, rng, x_, lofted, guess=None: solve(np_, rng, x_, lofted))
+    del flights[:]
+    by_grid, _ = air.elevation_for_distance(x, 800.0, 90.0, 45.0, body=BULLET)
+    assert len(flights) >= 11
+    np.testing.assert_allclose(ang, by_grid, rtol=1e-9)
+    np.testing.assert_allclose(air.launch_in_air(800.0, ang, 90.0, 45.0, body=BULLET).range_air_m, x, rtol=1e-10)
+
+
 def test_ceiling_and_bad_input():
     up = air.launch_in_air(3000.0, 80.0, 0.0, 10.0, body=air.Body(air.CONSTANT_CD, 0.3, 500.0, 0.1))
     assert up.status == air.ABOVE_CEILING and math.isnan(up.right_air_m)
