@@ -27,6 +27,7 @@ class ScalarMath:
     tan = staticmethod(math.tan)
     sqrt = staticmethod(math.sqrt)
     arctan = staticmethod(math.atan)
+    arcsin = staticmethod(math.asin)
     arctan2 = staticmethod(math.atan2)
     hypot = staticmethod(math.hypot)
     floor = staticmethod(math.floor)
@@ -51,6 +52,20 @@ class ScalarMath:
     @staticmethod
     def maximum(a, b):
         return a if a >= b else b
+
+    @staticmethod
+    def minimum(a, b):
+        return a if a <= b else b
+
+    @staticmethod
+    def clip(value, low, high):
+        return min(max(value, low), high)
+
+    @staticmethod
+    def sign(value):
+        if value != value:
+            return value  # NaN stays NaN, as np.sign
+        return float((value > 0) - (value < 0))
 
     @staticmethod
     def asarray(value, dtype=None):

@@ -1373,10 +1373,15 @@ def elevation_for_distance(distance_m, speed_m_s, azimuth_deg, lat_deg, g_m_s2=S
     """(angle_deg, status): the elevation at which the flight WITHOUT rotation
     lands ``distance_m`` along the azimuth (the low solution, or the high one
     with ``lofted``); NaN and OUT_OF_REACH beyond the reach."""
-    import numpy as np
-
     scalar = _is_scalar(distance_m, speed_m_s, azimuth_deg, lat_deg, g_m_s2, omega_rad_s, radius_m,
                         *Body(*body), *Air(*air))
+    if scalar and not lofted:
+        found = _elevation_scalar(*(float(v) for v in (distance_m, speed_m_s, azimuth_deg, lat_deg, g_m_s2,
+                                                        omega_rad_s, radius_m)), Body(*body), Air(*air))
+        if found is not None:
+            return found
+    import numpy as np
+
     shape, (dist, speed, azimuth), site, b, a = _prepare(np, (distance_m, speed_m_s, azimuth_deg), lat_deg,
                                                          g_m_s2, omega_rad_s, radius_m, body, air)
     _check(np, "distance_m", dist, (dist > 0) & np.isfinite(dist), "a distance > 0 m", shape)
@@ -1395,16 +1400,67 @@ def elevation_for_distance(distance_m, speed_m_s, azimuth_deg, lat_deg, g_m_s2=S
             return _ranges_no_rotation(np, ang, sp[cases], az[cases], pick2(site_), pick2(b_), pick2(a_), law, shape,
                                        rtol)
 
-        # The vacuum's flat-Earth elevation for x, a first guess for a flat shot (NaN beyond its reach).
-        reach = site_[1] * x / (sp * sp)
-        guess = np.where(reach <= 1.0, 0.5 * np.degrees(np.arcsin(np.minimum(reach, 1.0))), np.nan)
-        return _solve_elevation(np, rng, x, lofted, guess)
+        return _solve_elevation(np, rng, x, lofted, _vacuum_elevation(np, x, sp, site_[1]))
 
     angle, status = _by_law(np, b[0], solve, n)
     return tuple(_scalar_out(shape, scalar, (angle, status)))
 
 
 _GRID = 12  # elevations tried at once per case to bracket the solution
+
+
+def _vacuum_elevation(xp, x, speed, g):
+    """The vacuum's flat-Earth elevation (degrees) that carries x, ½ asin(g x / v²): a flat
+    shot's first guess (NaN beyond the vacuum's reach)."""
+    reach = g * x / (speed * speed)
+    return xp.where(reach <= 1.0, 0.5 * xp.degrees(xp.arcsin(xp.minimum(reach, 1.0))), xp.nan)
+
+
+#: A flat shot's bracket (see _solve_elevation): the first elevation, the vacuum's, kept
+#: within these degrees; the second a0·(x/r(a0))², at most _FLAT_TOP degrees.
+_FLAT_FIRST = (1e-3, 30.0)
+_FLAT_TOP = 45.0
+
+
+def _flat_second(xp, a0, x, r0):
+    """The second elevation of a flat shot's bracket, from the first's range r0 < x."""
+    return xp.minimum(a0 * (x / r0) ** 2, _FLAT_TOP)
+
+
+def _elevation_scalar(x, speed, azimuth, lat, g, w, radius, body, air):
+    """elevation_for_distance's low solution for ONE case in plain floats (no NumPy: a
+    one-liner's --distance then never imports it): the vector path's bracket of a flat shot
+    and its root finder; None where the bracket does not hold (the caller then takes the
+    vector path's grid)."""
+    from ._backend import require, sincos_deg
+
+    require(ScalarMath, "distance_m", x, x > 0 and math.isfinite(x), "a distance > 0 m")
+    require(ScalarMath, "speed_m_s", speed, 0 < speed < 1e5, "a speed > 0 m/s (below 1e5 m/s)")
+    require(ScalarMath, "azimuth_deg", azimuth, math.isfinite(azimuth), "a finite azimuth in degrees")
+    flights, ceiling = _scalar_flights((_NOROT,), lat, g, w, radius, body, air)
+    sin_a, cos_a = sincos_deg(ScalarMath, azimuth)
+
+    def rng(angle):
+        sin_el, cos_el = sincos_deg(ScalarMath, angle)
+        v0 = [-speed * cos_el * cos_a, speed * cos_el * sin_a, speed * sin_el]
+        _t, yl, _status, *_rest = _integrate_scalar(flights, [[0.0, 0.0, 0.0, *v0]], ceiling, MAX_STEPS, False, False,
+                                                    RTOL)
+        return -cos_a * yl[0][0] + sin_a * yl[0][1]  # NaN when it does not land
+
+    guess = _vacuum_elevation(ScalarMath, x, speed, g)
+    if not math.isfinite(guess):
+        return None
+    a0 = min(max(guess, _FLAT_FIRST[0]), _FLAT_FIRST[1])
+    r0 = rng(a0)
+    if not (math.isfinite(r0) and 0 < r0 < x):
+        return None
+    a1 = _flat_second(ScalarMath, a0, x, r0)
+    r1 = rng(a1)
+    if not (math.isfinite(r1) and r1 >= x):
+        return None
+    u = _illinois(ScalarMath, lambda u: math.log(rng(math.exp(u)) / x), math.log(a0), math.log(a1), ftol=1e-11,
+                  f_ends=(math.log(r0 / x), math.log(r1 / x)))
+    return math.exp(u), LANDED
 
 
 def _solve_elevation(np, rng, x, lofted, guess=None):
@@ -1428,10 +1484,10 @@ def _solve_elevation(np, rng, x, lofted, guess=None):
         # lowest one: a1 > a0 with r(a1) ≥ x > r(a0) puts a0 below the greatest reach.
         first = np.flatnonzero(np.isfinite(guess))
         if first.size:
-            a0 = np.clip(guess[first], 1e-3, 30.0)
+            a0 = np.clip(guess[first], *_FLAT_FIRST)
             r0 = rng(a0, first)[0]
             short = np.isfinite(r0) & (r0 > 0) & (r0 < x[first])
-            a1 = np.minimum(a0 * (x[first] / np.where(short, r0, 1.0)) ** 2, 45.0)
+            a1 = _flat_second(np, a0, x[first], np.where(short, r0, 1.0))
             second = first[short]
             if second.size:
                 r1 = rng(a1[short], second)[0]
@@ -1520,8 +1576,8 @@ def _illinois(np, fun, lo, hi, iterations=60, ftol=None, f_ends=None):
     method), else Illinois's modified regula falsi (which keeps the bracket
     shrinking from both sides)."""
     f_lo, f_hi = f_ends if f_ends is not None else (fun(lo), fun(hi))
-    side = np.zeros(lo.shape, dtype=np.int8)
-    ang = lo.copy()
+    side = 0.0 * lo  # +1: the last step replaced lo, -1: hi (floats or arrays alike)
+    ang = lo + 0.0
     prev, f_prev, cur, f_cur = hi, f_hi, lo, f_lo
     for _ in range(iterations):
         den = f_hi - f_lo
@@ -1534,11 +1590,12 @@ def _illinois(np, fun, lo, hi, iterations=60, ftol=None, f_ends=None):
         fm = fun(ang)
         prev, f_prev, cur, f_cur = cur, f_cur, ang, fm
         same_lo = np.sign(fm) == np.sign(f_lo)
+        crossed = np.sign(fm) != np.sign(f_lo)
         f_hi = np.where(same_lo & (side == 1), 0.5 * f_hi, f_hi)
-        f_lo = np.where(~same_lo & (side == -1), 0.5 * f_lo, f_lo)
+        f_lo = np.where(crossed & (side == -1), 0.5 * f_lo, f_lo)
         lo, f_lo = np.where(same_lo, ang, lo), np.where(same_lo, fm, f_lo)
         hi, f_hi = np.where(same_lo, hi, ang), np.where(same_lo, f_hi, fm)
-        side = np.where(same_lo, 1, -1).astype(np.int8)
+        side = np.where(same_lo, 1.0, -1.0)
         done = (np.abs(hi - lo) <= 4e-16 * np.abs(ang)) | (fm == 0)
         if ftol is not None:
             done = done | (np.abs(fm) <= ftol)

@@ -261,6 +261,25 @@ def test_one_case_with_plain_floats_needs_no_numpy():
     assert done.stdout.strip() == "False", done.stderr
 
 
+@pytest.mark.parametrize("x, azimuth, lat, body", [
+    (1000.0, 90.0, 45.0, BULLET), (250.0, 200.0, -60.0, BULLET), (120.0, 0.0, 10.0, LEAD_BALL),
+])
+def test_one_elevation_with_plain_floats_is_the_arrays_one(x, azimuth, lat, body):
+    """`launch --distance` for one case solves on plain floats (no NumPy, tested in
+    tests/test_startup.py): the same bracket and root finder as an array of cases, the
+    same elevation; a case the flat shot's bracket cannot hold (beyond the vacuum's reach, a
+    light ball's lofted one) still gets the arrays' answer."""
+    alone, status = air.elevation_for_distance(x, 800.0, azimuth, lat, body=body)
+    many, statuses = air.elevation_for_distance(np.array([x, x]), 800.0, azimuth, lat, body=body)
+    assert type(alone) is float and type(status) is int and status == statuses[0] == air.LANDED
+    assert alone == pytest.approx(many[0], rel=1e-12)
+    assert air.launch_in_air(800.0, alone, azimuth, lat, body=body).range_air_m == pytest.approx(x, rel=1e-10)
+    for far, lofted in ((1e6, False), (x, True)):
+        one = air.elevation_for_distance(far, 800.0, azimuth, lat, body=body, lofted=lofted)
+        both = air.elevation_for_distance(np.array([far]), 800.0, azimuth, lat, body=body, lofted=lofted)
+        assert one[1] == both[1][0] and (one[0] == pytest.approx(both[0][0], rel=1e-12) or math.isnan(one[0]))
+
+
 def test_blocks_of_a_sweep_change_nothing(monkeypatch):
     """A large sweep runs in blocks of cases (cache-sized arrays) and drops landed
     cases in batches: the numbers are those of one run over all cases (the same

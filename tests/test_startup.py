@@ -38,6 +38,8 @@ def loaded(*args):
     ["plumb"],
     ["forces", "--lat", "45", "--velocity", "0,100,0", "--mass", "2"],
     ["demo"],
+    ["launch", "--speed", "800", "--angle", "1", "--lat", "45", "--drag", "G7", "--bc", "0.243", "--json"],
+    ["launch", "--speed", "800", "--distance", "1000", "--lat", "45", "--drag", "G7", "--bc", "0.243"],
     ["--help"],
     ["fall", "--height", "-1", "--lat", "45"],  # the error path too
 ])
