@@ -61,7 +61,14 @@ def isa_temperature(xp, h):
 
 
 def _exp(xp, x):
-    return math.exp(x) if xp is ScalarMath else xp.exp(x)
+    """e^x; beyond a float's range inf for a plain number too, as NumPy gives (an absurd
+    site, e.g. 12 K air at 32 km, extrapolated to sea level), not an OverflowError."""
+    if xp is ScalarMath:
+        return math.exp(x) if x < _EXP_MAX else math.inf
+    return xp.exp(x)
+
+
+_EXP_MAX = math.log(1.7976931348623157e308)  # the largest float's logarithm
 
 
 def _log(xp, x):

@@ -334,6 +334,16 @@ def test_elevation_for_distance_many_at_once(lofted):
         assert alone == pytest.approx(a, rel=1e-9)
 
 
+def test_an_absurd_site_gives_inf_for_a_float_as_for_an_array():
+    """12 K air at 32 km, extrapolated to sea level: the pressure overflows. A plain number
+    gets inf, as an array does, not an OverflowError (the command line refuses such air)."""
+    one = atmosphere.isa(0.0, 32000.0, 12.1)
+    with np.errstate(over="ignore"):
+        many = atmosphere.isa(np.array([0.0]), 32000.0, 12.1)
+    assert one.pressure_Pa == math.inf == many.pressure_Pa[0] and one.temperature_K == many.temperature_K[0]
+    assert atmosphere.isa(0.0, 1000.0, 280.0).pressure_Pa < 2e5  # an ordinary site is untouched
+
+
 def test_isa_without_a_site_takes_arrays_of_site_air():
     """isa(h, temperature_K=T, pressure_Pa=p) with arrays: the air at each h is the given one
     (NaN: ISA's), as for plain numbers (it used to stop on an array's ambiguous truth value)."""
