@@ -415,6 +415,8 @@ def _plain(value) -> str:
         return ""
     if type(value) is float:
         return repr(value)
+    if type(value) is bool:
+        return "true" if value else "false"
     text = str(value)
     if "\\" in text or "\t" in text or "\n" in text or "\r" in text:
         text = text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n").replace("\r", "\\r")
@@ -424,6 +426,8 @@ def _plain(value) -> str:
 def _csv_cell(value) -> str:
     if value is None:
         return ""
+    if type(value) is bool:
+        return "true" if value else "false"  # as JSON spells them (and --input reads them)
     return repr(value) if type(value) is float else _csv_text(value)
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 from collections import namedtuple
 
-from .declare import Command, Input, Variant, Vector, input_keys
+from .declare import FLAG, Command, Input, Variant, Vector, input_keys
 from .errors import InputError
 from .limits import MAX_CASES
 
@@ -330,6 +330,8 @@ def _columns(command: Command, variant: Variant, result, arguments: dict, count:
             if isinstance(option.kind, Vector):
                 for key, component in zip(keys, value):
                     columns[key] = _broadcast(component, count)
+            elif option.kind is FLAG:
+                columns[keys[0]] = _flag_values(_broadcast(value, count))
             else:
                 columns[keys[0]] = _broadcast(value, count)
             continue
@@ -352,6 +354,15 @@ def _converted(convert, value) -> list:
         words[:] = [convert(v) for v in distinct.tolist()]
         return words[where.ravel()].tolist()
     return [convert(v) for v in (value.tolist() if hasattr(value, "tolist") else value)]
+
+
+def _flag_values(value):
+    """A flag's value as given, True or False (a bool array for a batch's rows): JSON's true
+    and false, CSV's and --plain's true and false, which --input reads back; not the 1.0 or
+    None (absent) it rides as through the readers and the core."""
+    if hasattr(value, "dtype"):
+        return value > 0  # NaN (a row without it): False
+    return value is not None and value == value and bool(value)
 
 
 def _broadcast(value, count: int):

@@ -70,3 +70,25 @@ def test_sense_and_the_equators_period():
                                           (["fall", "--lat", "45"], 2), (["nope"], 2)])
 def test_exit_statuses(args, status):
     assert runner.invoke(app, args).exit_code == status
+
+
+def test_a_flag_is_true_or_false_in_every_format_and_reads_back():
+    """--lofted and --nonlinear come out as JSON's true/false (not the 1.0/null they ride as
+    inside), CSV's and --plain's true/false, and those words read back as --input cells."""
+    base = ["launch", "--speed", "300", "--distance", "1000", "--lat", "45"]
+    on = json.loads(runner.invoke(app, base + ["--lofted", "--json"]).stdout)
+    off = json.loads(runner.invoke(app, base + ["--json"]).stdout)
+    assert on["lofted"] is True and off["lofted"] is False and on["angle_deg"] > 45 > off["angle_deg"]
+    pendulum = ["foucault", "--length", "67", "--lat", "48.85", "--duration", "1h"]
+    assert json.loads(runner.invoke(app, pendulum + ["--nonlinear", "--json"]).stdout)["nonlinear"] is True
+    csv = runner.invoke(app, ["launch", "--speed", "300", "--distance", "1000,2000", "--lofted", "--lat", "45",
+                              "--csv"]).stdout.splitlines()
+    column = csv[0].split(",").index("lofted")
+    cells = [line.split(",")[column] for line in csv[1:]]
+    plain = runner.invoke(app, base + ["--plain"]).stdout
+    assert cells == ["true", "true"] and "lofted\tfalse" in plain.splitlines()
+    rows = "speed,distance,lofted,lat\n300,1000,true,45\n300,1000,false,45\n"
+    back = [json.loads(line) for line in runner.invoke(app, ["launch", "--input", "-", "--json"], input=rows).stdout
+            .splitlines()]
+    assert [r["lofted"] for r in back] == [True, False] and back[0]["angle_deg"] == on["angle_deg"]
+    assert back[1]["angle_deg"] == off["angle_deg"]
