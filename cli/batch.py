@@ -341,6 +341,9 @@ def _csv_rows(text, source):
     header_line = next(lines, "")
     if _not_utf8(header_line):
         raise InputError("--input", f"{source!r}: the header line {_not_utf8(header_line)}")
+    if not header_line.strip() and lines.number:
+        raise InputError("--input", f"{source!r}: the first line is blank; a CSV file's first line names its "
+                                    "columns (the header)")
     counts = {d: header_line.count(d) for d in _DELIMITERS}
     delimiter = max(_DELIMITERS, key=lambda d: counts[d]) if any(counts.values()) else ","
     try:
@@ -365,6 +368,8 @@ def _csv_rows(text, source):
             return None
         if len(raw.splitlines()) == 1 and any("\n" in cell or "\r" in cell for cell in cells):
             return row, _UNCLOSED  # a quote opened on the line took its line end: the file ended inside it
+        if not raw.endswith(("\n", "\r")) and '"' in raw and not _closes([raw], delimiter):
+            return row, _UNCLOSED  # the same at the end of a file without a line end (csv reads 100,"45 as 45)
         bad = next(((n, _not_utf8(cell)) for n, cell in enumerate(cells) if _not_utf8(cell)), None)
         if bad:
             return row, _CellError((header[bad[0]], bad[1])) if bad[0] < len(header) else bad[1]

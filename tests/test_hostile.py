@@ -212,6 +212,18 @@ def test_a_quote_that_never_closes_swallows_no_rows(tmp_path):
     path = write(tmp_path, "m.csv", 'height,lat,label\n100,45,"two\nlines"\n200,30,x\n')
     rows = records(run("fall", "--input", path, "--json"))
     assert [(r["row"], r["label"]) for r in rows] == [(1, "two\nlines"), (3, "x")]
+    # the same stray quote on a last line without its line end (Python's csv reads 100,"45 as
+    # 100 and 45); a last line that closes its quotes is read
+    for text, error in (('height,lat\n100,"45', True), ('height,lat\n100,"45"', False), ('height,lat\n"100",45', False)):
+        rows = records(run("fall", "--input", write(tmp_path, "e.csv", text), "--json"))
+        assert len(rows) == 1 and ("does not close into a row" in rows[0].get("error", "")) is error, text
+        assert error or rows[0]["height_m"] == 100.0
+
+
+def test_a_csv_file_with_blank_first_lines_is_told_where_its_header_must_be():
+    result = run("fall", "--input", "-", stdin="\n\nheight,lat\n100,45\n")
+    assert result.exit_code == 2 and result.stdout == ""
+    assert "the first line is blank; a CSV file's first line names its columns (the header)" in result.stderr
 
 
 def test_a_quoted_cell_past_the_line_limit_is_cut_and_the_rest_read(tmp_path, monkeypatch):
