@@ -844,8 +844,8 @@ def _peak_scalar(p, h, y0, f0, y1, f1, measure):
 #: 3e-10 s on flight times against a run at rtol 1e-13), half the steps.
 _KNOT_PAST = 1.03
 #: A step that crosses a knot before _KNOT_AT_START or after _KNOT_AT_END of its
-#: length is accepted, not retaken (the kink then spans a sliver of the step, which its error estimate
-#: judges like any other). From the start: a step aimed past a knot that still
+#: length is accepted, not retaken (the kink then spans a sliver of the step,
+#: which its error estimate judges like any other). From the start: a step aimed past a knot that still
 #: ends a hair short of it would otherwise be followed by a retake a thousandth
 #: of its length and several steps to grow back; accepting up to 2 % took 15 %
 #: fewer steps on six G7 shots, their ranges, times and drifts within 1e-9 of
@@ -1473,15 +1473,16 @@ def _solve_elevation(np, rng, x, lofted, guess=None):
     cols = np.arange(k)
     pre = np.zeros(k, dtype=bool)
     if not lofted and guess is not None:
-        # A flat shot: in still air the vacuum's elevation falls short (drag only shortens a
-        # flight), and the elevation that would carry x if the range grew as its square root
-        # (a flat shot's drop grows at least as the square of its range) passes x. Two flights at full precision (a flight's steps are
-        # set by the drag table's knots, not by the tolerance) bracket the root, and Illinois
-        # starts from them: about half the flights of the grid's way, whose first elevation
-        # (6.9°) is a long flight for a flat shot. A guess that does not bracket (wind, a body
-        # so light that the guess is beyond its greatest reach) leaves the case to the grid.
-        # Range grows with elevation up to the greatest reach, so the root in [a0, a1] is the
-        # lowest one: a1 > a0 with r(a1) ≥ x > r(a0) puts a0 below the greatest reach.
+        # A flat shot: in still air the vacuum's elevation a0 falls short (drag only shortens
+        # a flight), and a1 = a0·(x/r(a0))², the elevation that would carry x if the range grew
+        # as its square root (a flat shot's drop grows at least as the square of its range),
+        # passes it. Two flights at full precision (a flight's steps are set by the drag
+        # table's knots, not by the tolerance) bracket the root and the root finder starts from
+        # them: about half the flights of the grid's way, whose first elevation (6.9°) is a long
+        # flight for a flat shot. A guess that does not bracket (wind, a body so light that the
+        # guess is beyond its greatest reach) leaves the case to the grid. Range grows with
+        # elevation up to the greatest reach, so the root in [a0, a1] is the lowest one:
+        # a1 > a0 with r(a1) ≥ x > r(a0) puts a0 below the greatest reach.
         first = np.flatnonzero(np.isfinite(guess))
         if first.size:
             a0 = np.clip(guess[first], *_FLAT_FIRST)
@@ -1562,7 +1563,7 @@ def _solve_elevation(np, rng, x, lofted, guess=None):
     ok = np.flatnonzero(pre)
     if ok.size:
         # In log(range) against log(elevation), nearly a straight line for a flat shot
-        # (range ~ elevation^p): regula falsi then needs a few steps, not seven.
+        # (range ~ elevation^p): the secant steps then need few flights.
         ang[ok] = np.exp(_illinois(np, lambda u: np.log(rng(np.exp(u), ok)[0] / x[ok]), np.log(pre_lo[ok]),
                                    np.log(pre_hi[ok]), ftol=1e-11, f_ends=(pre_flo[ok], pre_fhi[ok])))
     return ang, status

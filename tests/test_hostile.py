@@ -214,7 +214,8 @@ def test_a_quote_that_never_closes_swallows_no_rows(tmp_path):
     assert [(r["row"], r["label"]) for r in rows] == [(1, "two\nlines"), (3, "x")]
     # the same stray quote on a last line without its line end (Python's csv reads 100,"45 as
     # 100 and 45); a last line that closes its quotes is read
-    for text, error in (('height,lat\n100,"45', True), ('height,lat\n100,"45"', False), ('height,lat\n"100",45', False)):
+    for text, error in (('height,lat\n100,"45', True), ('height,lat\n100,"45"', False),
+                        ('height,lat\n"100",45', False)):
         rows = records(run("fall", "--input", write(tmp_path, "e.csv", text), "--json"))
         assert len(rows) == 1 and ("does not close into a row" in rows[0].get("error", "")) is error, text
         assert error or rows[0]["height_m"] == 100.0
