@@ -681,3 +681,24 @@ def test_a_map_pair_is_refused_with_the_hemispheres_to_mark(text, marked):
     message = refused(text)
     assert "looks like a latitude, longitude pair from a map" in message
     assert message.endswith(f"mark their hemispheres ({marked})")
+
+
+# ── the third mutation run (2026-12-18, main at 7a6c9fc) ───────────────────
+
+def test_the_exponent_bound_of_an_exact_grid_is_400_on_both_sides():
+    # A typed exponent of ±400 is still turned into integers (0.3 exactly); one more and the
+    # grid is stepped in floats, start + i·step (0.1·3 = 0.30000000000000004).
+    floats = [0.1 * k for k in range(7)] + [0.7]
+    assert heights("0e400:0.7:0.1") == [k / 10 for k in range(8)]
+    assert heights("0e401:0.7:0.1") == floats
+    assert heights("0.7:0e400:-0.1") == [k / 10 for k in range(7, -1, -1)]
+    assert heights("0.7:0e401:-0.1") == [0.7 - 0.1 * k for k in range(7)] + [0.0]
+
+
+def test_a_grid_of_decimals_with_positive_exponents_is_each_decimal_rounded_once():
+    # 9007199254740993e1 … are integers beyond 2^53: each grid value is the typed number (as
+    # Python's exact int → float conversion rounds it), not a rounded integer divided by a float
+    # power of ten.
+    text = "9007199254740993e1:9007199254740995e1:1e1"
+    expected = [float(9007199254740993 * 10 + 10 * k) for k in range(3)]
+    assert heights(text) == expected
