@@ -702,3 +702,136 @@ def test_a_grid_of_decimals_with_positive_exponents_is_each_decimal_rounded_once
     text = "9007199254740993e1:9007199254740995e1:1e1"
     expected = [float(9007199254740993 * 10 + 10 * k) for k in range(3)]
     assert heights(text) == expected
+
+
+def refusal(call, *args) -> InputError:
+    with pytest.raises(InputError) as caught:
+        call(*args)
+    return caught.value
+
+
+from rotframe.parsing import (ANGLE, AZIMUTH_FORMATS, LATITUDE_FORMATS, MASS, MAX_VALUE_LENGTH, SPEED,  # noqa: E402
+                              parse_azimuth, parse_vector)
+
+SWEEP_FORMS = "a value, a list a,b,c or a grid START:STOP:STEP"
+VECTOR_FORMS = f"three components S,E,U, each {SPEED.examples}"
+
+
+@pytest.mark.parametrize("call, args, flag, expected", [
+    # too long: refused before reading, naming the option and what it accepts
+    (parse_latitude, ("4" * (MAX_VALUE_LENGTH + 1), "--lat0"), "--lat0", LATITUDE_FORMATS),
+    (parse_azimuth, (" " * MAX_VALUE_LENGTH + "N", "--az"), "--az", AZIMUTH_FORMATS),
+    (parse_sweep, ("1," * 40_000, "--height", HEIGHT), "--height", SWEEP_FORMS),
+    (parse_vector, ("1," * 400 + "1", "--velocity", SPEED), "--velocity", VECTOR_FORMS),
+    # not three components
+    (parse_vector, ("1,2", "--velocity", SPEED), "--velocity", VECTOR_FORMS),
+    (parse_vector, ("1,,2", "--velocity", SPEED), "--velocity", VECTOR_FORMS),
+    (parse_vector, ("1,2,3,4", "--velocity", SPEED), "--velocity", VECTOR_FORMS),
+    # a component, a grid's STOP or STEP that is not a quantity: the component's own refusal
+    (parse_vector, ("1,2,abc", "--velocity", SPEED), "--velocity", SPEED.examples),
+    (parse_vector, ("0,100 km/h,0", "--velocity", SPEED), "--velocity", "on every item"),
+    (quantity_parser(LENGTH), ("abc", "--height"), "--height", LENGTH.examples),
+    (parse_sweep, ("0:abc:1", "--height", HEIGHT), "--height", LENGTH.examples),
+    (parse_sweep, ("0:10:abc", "--height", HEIGHT), "--height", LENGTH.examples),
+    (parse_sweep, ("10:0:-abc", "--height", HEIGHT), "--height", LENGTH.examples),
+    (parse_sweep, ("10:100ft:10", "--height", HEIGHT), "--height", "on every item"),
+    (parse_sweep, ("0:10:0", "--height", HEIGHT), "--height", "STEP must be non-zero"),
+    (parse_sweep, ("0:3000000:1", "--height", HEIGHT), "--height", "makes 3000001 cases"),
+    (parse_sweep, ("45S,50°30'", "--lat", parse_latitude), "--lat", "write the hemisphere on every item"),
+])
+def test_every_refusal_names_its_option_and_what_it_accepts(call, args, flag, expected):
+    error = refusal(call, *args)
+    assert error.option == flag and expected in error.message
+
+
+def test_a_vector_may_be_three_components_of_the_longest_value():
+    longest = "1" + " " * (MAX_VALUE_LENGTH - 1)  # 200 characters each, 602 in all
+    assert parse_vector(",".join([longest] * 3), "--velocity", SPEED) == (1.0, 1.0, 1.0)
+    message = refusal(parse_vector, ",".join([longest] * 3) + " ", "--velocity", SPEED).message
+    assert "603 characters is too long (at most 602)" in message  # the vector's limit, not a component's
+
+
+def test_a_text_is_shown_whole_up_to_40_characters():
+    assert f"cannot read {'x' * 40!r} as" in refusal(parse_latitude, "x" * 40).message
+    assert f"cannot read {'x' * 40!r}... (41 characters) as" in refusal(parse_latitude, "x" * 41).message
+
+
+def test_the_wrong_dimension_is_said_in_words_or_as_base_dimensions():
+    assert "'100 kg' has the wrong dimension (a mass);" in refusal(parse_quantity, "100 kg", "--height", LENGTH).message
+    assert "(a speed);" in refusal(parse_quantity, "3 km/h", "--mass", MASS).message
+    message = refusal(parse_quantity, "1 m*kg", "--height", LENGTH).message
+    assert "has the wrong dimension ([length]^1 [mass]^1);" in message
+
+
+@pytest.mark.parametrize("text, kind, si", [
+    ("1 kyds", LENGTH, 914.4),      # kilo-yards: a prefix, a two-letter name and a plural s
+    ("1 kins", LENGTH, 25.4),       # kilo-inches
+    ("2 klbs", MASS, 907.18474),    # kilo-pounds of 0.45359237 kg
+])
+def test_prefixed_plurals_of_short_names_outside_the_table_are_read_by_pint(text, kind, si):
+    parsing._load_table()
+    assert text.split()[1] not in parsing._table  # not a table entry: pint reads it
+    assert parse_quantity(text, "--x", kind) == si
+
+
+@pytest.mark.parametrize("text, degrees", [
+    ("N4deg", 4.0), ("S5d30m", -5.5),        # one digit after the hemisphere letter, then a letter
+    ("45deg", 45.0), ("48deg51'24\"N", 48 + 51 / 60 + 24 / 3600), ("45 deg 30' S", -45.5),
+])
+def test_latitudes_in_degrees_spelled_deg_or_d(text, degrees):
+    assert parse_latitude(text) == pytest.approx(degrees, rel=1e-15)
+
+
+@pytest.mark.parametrize("text", ["45E", "45 W", "45 East", "48°51'24\"E", "45 west"])
+def test_a_longitude_letter_is_named_as_such(text):
+    assert "E and W name a longitude" in refusal(parse_latitude, text, "--lat").message
+
+
+@pytest.mark.parametrize("text", ["45°60'", "45°60'0\"", "45 60", "45°30'60\"", "45°60.5'"])
+def test_minutes_and_seconds_of_60_are_refused(text):
+    assert "minutes and seconds must be below 60" in refusal(parse_latitude, text, "--lat").message
+
+
+def test_a_signed_latitude_with_marks_counts_as_marked_beside_a_southern_one():
+    assert list(parse_sweep("45S,-50°30'", "--lat", parse_latitude)) == [-45.0, -50.5]
+    assert list(parse_sweep("-50°30',45S", "--lat", parse_latitude)) == [-50.5, -45.0]
+
+
+def test_an_azimuth_outside_0_to_360_is_shown_in_degrees_when_it_has_a_unit():
+    assert refusal(parse_azimuth, "400 deg").message.startswith("'400 deg' (400°) is outside 0 to 360;")
+    assert refusal(parse_azimuth, "7 rad").message.startswith("'7 rad' (401.07°) is outside 0 to 360;")
+    assert refusal(parse_azimuth, "400").message.startswith("'400' is outside 0 to 360;")
+    assert refusal(parse_azimuth, "-1").message.startswith("'-1' is outside 0 to 360;")
+
+
+def test_an_azimuth_of_minus_zero_is_north_as_plus_zero():
+    for text in ("-0", "-0 deg", "-0.0"):
+        assert math.copysign(1.0, parse_azimuth(text)) == 1.0
+
+
+def test_a_grid_of_heights_gets_no_degrees_minutes_seconds_hint():
+    for text in ("48:50", "48:50:46", "48:50:0"):
+        message = refusal(parse_sweep, text, "--height", HEIGHT).message
+        assert "°" not in message and "′" not in message, message
+    message = refusal(parse_sweep, "48:50", "--lat", parse_latitude).message
+    assert message == ("'48:50': write a grid as START:STOP:STEP, e.g. 0:90:15; "
+                       "for 48°50′ write 48°50'N or '48 50'")
+
+
+def test_a_step_leading_away_from_stop_is_said_so_however_small_the_span():
+    # (STOP − START)/STEP underflows to −0 here; the product keeps its sign
+    message = refusal(parse_sweep, "0:1e-300:-1e300", "--height", HEIGHT).message
+    assert "STEP must lead from START to STOP" in message
+
+
+def test_the_note_of_a_one_latitude_grid_gives_both_spellings():
+    sweep = parse_sweep("48:48:30", "--lat", parse_latitude)
+    assert sweep.notes == ["'48:48:30' is read as a grid with one latitude, 48°; "
+                           "for 48°48′30″ write 48°48'30\"N or '48 48 30'"]
+
+
+def test_a_list_item_that_is_not_a_quantity_is_refused_by_name():
+    for text in ("10,abc,20 ft", "5,1:2:1", "10,1:2,20 ft"):
+        bad = text.split(",")[1]
+        error = refusal(parse_sweep, text, "--height", HEIGHT)
+        assert error.option == "--height" and error.message.startswith(f"cannot read {bad!r};")
