@@ -835,3 +835,66 @@ def test_a_list_item_that_is_not_a_quantity_is_refused_by_name():
         bad = text.split(",")[1]
         error = refusal(parse_sweep, text, "--height", HEIGHT)
         assert error.option == "--height" and error.message.startswith(f"cannot read {bad!r};")
+
+
+@pytest.mark.parametrize("call, args, flag, typename, expected", [
+    (parse_latitude, (45, "--lat"), "--lat", "int", LATITUDE_FORMATS),
+    (parse_quantity, (3.0, "--height", LENGTH), "--height", "float", LENGTH.examples),
+    (quantity_parser(LENGTH), (7, "--h"), "--h", "int", LENGTH.examples),
+    (parse_sweep, (None, "--height", HEIGHT), "--height", "NoneType", SWEEP_FORMS),
+    (parse_azimuth, (90, "--az"), "--az", "int", AZIMUTH_FORMATS),
+    (parse_vector, (b"1,2,3", "--v", SPEED), "--v", "bytes", VECTOR_FORMS),
+])
+def test_what_is_not_text_is_refused_naming_its_type(call, args, flag, typename, expected):
+    # the Python API can be handed numbers: refused as a user error, not a TypeError
+    error = refusal(call, *args)
+    assert error.option == flag and error.message == f"expected text, not {typename}; expected {expected}"
+
+
+from rotframe.parsing import UNIT_SYNTAX  # noqa: E402
+
+EX = LENGTH.examples
+
+
+@pytest.mark.parametrize("text, message", [
+    ("nan", f"'nan' is not a finite number; expected {EX}"),
+    ("-inf", f"'-inf' is not a finite number; expected {EX}"),
+    ("1e999", f"'1e999' is not a finite number; expected {EX}"),
+    ("1e999 m", f"'1e999 m' is not a finite number; expected {EX}"),
+    ("1e999999999 m", f"'1e999999999 m' is not a finite number; expected {EX}"),  # beyond Decimal's exponents
+    ("10 parsec", f"unknown unit 'parsec' in '10 parsec'; expected {EX}"),
+    ("10 m2", f"unknown unit 'm2' in '10 m2' (write powers as m^2); expected {EX}"),
+    ("10 m22", f"unknown unit 'm22' in '10 m22'; expected {EX}"),
+    ("10 m 2", f"cannot read '10 m 2': {UNIT_SYNTAX}; expected {EX}"),
+    ("1 m s", f"cannot read '1 m s': {UNIT_SYNTAX}; expected {EX}"),
+    ("10 1 m", f"cannot read '10 1 m': {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m/", f"cannot read '10 m/': {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m⁻", f"cannot read '10 m⁻': {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m^10", f"cannot read '10 m^10': powers are single digits; {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m^", f"cannot read '10 m^': powers are single digits; {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m**-", f"cannot read '10 m**-': powers are single digits; {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m²²", f"cannot read '10 m²²': powers are single digits; {UNIT_SYNTAX}; expected {EX}"),
+    ("1 " + "a" * 41, f"cannot read {'1 ' + 'a' * 38!r}... (43 characters): a unit name has at most 40 characters; "
+                      f"expected {EX}"),
+    ("1 " + "*".join(["m"] * 9), f"cannot read '1 m*m*m*m*m*m*m*m*m': at most 8 unit names in one unit; expected {EX}"),
+    ("abc", f"cannot read 'abc'; expected {EX}"),
+    ("10 /m", f"cannot read '10 /m'; expected {EX}"),
+    ("10 (m)", f"cannot read '10 (m)'; expected {EX}"),
+    ("7e-5 1/s", f"'7e-5 1/s' has the wrong dimension (a rate (per time)); expected {EX}"),
+    ("10 1/m", f"'10 1/m' has the wrong dimension ([length]^-1); expected {EX}"),
+])
+def test_the_unit_readers_refusals_say_what_is_wrong_and_what_is_accepted(text, message):
+    error = refusal(parse_quantity, text, "--drop", LENGTH)
+    assert error.option == "--drop" and error.message == message
+
+
+@pytest.mark.parametrize("text, metres", [
+    ("1 m/s*s", 1.0), ("1 km^-1*km^2", 1000.0), ("2 ft^2/ft", 0.6096), ("10 m^+1", 10.0), ("10 m^−1*m^2", 10.0),
+    ("10 m·s/s", 10.0), ("10 m⋅s×s/s/s", 10.0), ("1 mm⁻¹·mm²", 0.001), ("1e-999999999 m", 0.0), ("3 m ** 1", 3.0),
+    ("1 kft", 304.8), ("5 in * in / ft", 5 * 0.0254 ** 2 / 0.3048), ("1/2 m", None),
+])
+def test_products_quotients_and_powers_of_units(text, metres):
+    if metres is None:
+        assert refusal(parse_quantity, text, "--drop", LENGTH).option == "--drop"
+    else:
+        assert parse_quantity(text, "--drop", LENGTH) == pytest.approx(metres, rel=1e-15, abs=0)
