@@ -898,3 +898,28 @@ def test_products_quotients_and_powers_of_units(text, metres):
         assert refusal(parse_quantity, text, "--drop", LENGTH).option == "--drop"
     else:
         assert parse_quantity(text, "--drop", LENGTH) == pytest.approx(metres, rel=1e-15, abs=0)
+
+
+from rotframe.parsing import ACCELERATION  # noqa: E402
+
+WORK_TEXTS = [
+    (parse_latitude, "48°51'24\"N"), (parse_latitude, "  -33.87  "), (parse_latitude, "48 51 24 S"),
+    (parse_latitude, "1e-05"), (parse_latitude, "N4deg"),
+    (lambda text: parse_quantity(text, "--g", ACCELERATION), "9.81 m/s^2"),
+    (lambda text: parse_quantity(text, "--g", ACCELERATION), "32.2 ft·s⁻²"),
+    (lambda text: parse_quantity(text, "--h", LENGTH), "1 mm⁻¹·mm²"),
+    (lambda text: parse_quantity(text, "--h", LENGTH), "2.5e3 ft"),
+    (heights, "10:100:10 ft"), (parse_azimuth, "45 deg"),
+    (lambda text: parse_vector(text, "--v", SPEED), "0,100,0 km/h"),
+]
+
+
+@pytest.mark.parametrize("read, text", WORK_TEXTS)
+def test_the_scanners_work_count_counts_every_character_read(read, text):
+    # _Scanner.steps is what the linear-work tests measure: it must count at least each
+    # character of a text that is read to its end (and a sweep or vector, which reads its parts
+    # more than once, at most 20 steps a character).
+    before = parsing._Scanner.steps
+    read(text)
+    work = parsing._Scanner.steps - before
+    assert len(text) <= work <= 20 * len(text), work
