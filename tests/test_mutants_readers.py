@@ -923,3 +923,22 @@ def test_the_scanners_work_count_counts_every_character_read(read, text):
     read(text)
     work = parsing._Scanner.steps - before
     assert len(text) <= work <= 20 * len(text), work
+
+
+def test_a_unit_name_of_40_characters_is_looked_up():
+    message = refusal(parse_quantity, "1 " + "a" * 40, "--h", LENGTH).message
+    assert message.startswith(f"unknown unit {'a' * 40!r} in ")
+
+
+def test_a_kind_whose_own_unit_cannot_be_read_is_a_programming_error():
+    # Kinds are declared by rotframe itself: a broken one is a ValueError, not a user's InputError
+    with pytest.raises(ValueError, match=r"^rotframe: the unit 'meter \^' of a Kind cannot be read: powers are "):
+        parse_quantity("1 m", "--x", parsing.Kind("meter ^", "x"))
+    error = refusal(parse_quantity, "1 m", "--x", parsing.Kind("furlong", "x"))
+    assert error.option == "unit" and error.message == "unknown unit 'furlong' in 'furlong'; expected furlong"
+
+
+def test_a_power_written_without_a_caret_is_hinted_for_any_name():
+    assert refusal(parse_quantity, "10 ft2", "--h", LENGTH).message == (
+        f"unknown unit 'ft2' in '10 ft2' (write powers as ft^2); expected {EX}")
+    assert parse_quantity("45 °", "--a", ANGLE) == 45.0 and parse_quantity("45 º", "--a", ANGLE) == 45.0
