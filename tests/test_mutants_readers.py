@@ -942,3 +942,16 @@ def test_a_power_written_without_a_caret_is_hinted_for_any_name():
     assert refusal(parse_quantity, "10 ft2", "--h", LENGTH).message == (
         f"unknown unit 'ft2' in '10 ft2' (write powers as ft^2); expected {EX}")
     assert parse_quantity("45 °", "--a", ANGLE) == 45.0 and parse_quantity("45 º", "--a", ANGLE) == 45.0
+
+
+@pytest.mark.parametrize("text", [
+    # just below the midpoints between 1 and the next float and between 10 and the one before:
+    # rounded to 28 digits first (Decimal's default) they would land on the other float
+    "1.000000000000000111022302462515654042", "9.999999999999999111821580299874767554",
+    "-1.000000000000000111022302462515654042",
+])
+def test_a_number_with_a_unit_is_read_to_as_many_digits_as_a_bare_one(text):
+    from decimal import Decimal
+
+    assert parse_quantity(text + " m", "--h", LENGTH) == float(Decimal(text)) == parse_quantity(text, "--h", LENGTH)
+    assert parse_quantity(text + " km", "--h", LENGTH) == float(Decimal(text) * 1000)
