@@ -955,3 +955,22 @@ def test_a_number_with_a_unit_is_read_to_as_many_digits_as_a_bare_one(text):
 
     assert parse_quantity(text + " m", "--h", LENGTH) == float(Decimal(text)) == parse_quantity(text, "--h", LENGTH)
     assert parse_quantity(text + " km", "--h", LENGTH) == float(Decimal(text) * 1000)
+
+
+TABLE_PROBE = """
+import sys
+from rotframe import parsing
+values = [parsing.parse_quantity(text, "--height", parsing.LENGTH) for text in ("100 ft", "0.3 km", "2 feet")]
+print(sorted(m for m in ("pint", "numpy", "scipy") if m in sys.modules), values)
+"""
+
+
+def test_names_in_the_table_are_read_without_pint():
+    # the shipped table answers for the names it lists: pint (a third of a one-liner's start-up)
+    # is not imported for them
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-c", TABLE_PROBE], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split("]", 1)[0] == "[" and "[30.48, 300.0, 0.6096]" in done.stdout
