@@ -203,7 +203,7 @@ class _Scanner:
         for what follows (``2em`` is 2 em).
         """
         start = self.pos
-        sign = self.take_char(_SIGNS)
+        self.take_char(_SIGNS)
         if self.decimal() is None:
             self.pos = start
             return None
@@ -212,8 +212,8 @@ class _Scanner:
             self.take_char(_SIGNS)
             if not self.digits():
                 self.pos = mark
-        text = self.text[start:self.pos]
-        return text.replace("\u2212", "-") if sign else text
+        # in Python's spelling: the minus sign − becomes -, in front and in the exponent (1e−5)
+        return self.text[start:self.pos].replace("\u2212", "-")
 
     def name(self) -> str:
         """A unit name: a letter or °, then letters, ASCII digits and underscores."""

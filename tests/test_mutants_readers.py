@@ -974,3 +974,15 @@ def test_names_in_the_table_are_read_without_pint():
     done = subprocess.run([sys.executable, "-c", TABLE_PROBE], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.split("]", 1)[0] == "[" and "[30.48, 300.0, 0.6096]" in done.stdout
+
+
+@pytest.mark.parametrize("text, value", [("1e−5", 1e-5), ("4.5E−1", 0.45), ("−1e−5", -1e-5), ("+2e−3", 0.002)])
+def test_an_exponent_with_a_minus_sign_is_read(text, value):
+    # The exponent's minus may be the typographic − (U+2212) too; unsigned, it escaped as a
+    # ValueError ("internal error" on the command line), and with a unit as "not a finite number".
+    assert parse_latitude(text) == value
+    assert parse_quantity(text, "--h", LENGTH) == value and is_bare_number(text)
+    assert parse_quantity(text + " m", "--h", LENGTH) == value
+    assert parse_quantity(text + " km", "--h", LENGTH) == pytest.approx(value * 1000, rel=1e-15)
+    if value >= 0:
+        assert parse_azimuth(text) == value
