@@ -681,3 +681,308 @@ def test_a_map_pair_is_refused_with_the_hemispheres_to_mark(text, marked):
     message = refused(text)
     assert "looks like a latitude, longitude pair from a map" in message
     assert message.endswith(f"mark their hemispheres ({marked})")
+
+
+# ── the third mutation run (2026-12-18, main at 7a6c9fc) ───────────────────
+
+def test_the_exponent_bound_of_an_exact_grid_is_400_on_both_sides():
+    # A typed exponent of ±400 is still turned into integers (0.3 exactly); one more and the
+    # grid is stepped in floats, start + i·step (0.1·3 = 0.30000000000000004).
+    floats = [0.1 * k for k in range(7)] + [0.7]
+    assert heights("0e400:0.7:0.1") == [k / 10 for k in range(8)]
+    assert heights("0e401:0.7:0.1") == floats
+    assert heights("0.7:0e400:-0.1") == [k / 10 for k in range(7, -1, -1)]
+    assert heights("0.7:0e401:-0.1") == [0.7 - 0.1 * k for k in range(7)] + [0.0]
+
+
+def test_a_grid_of_decimals_with_positive_exponents_is_each_decimal_rounded_once():
+    # 9007199254740993e1 … are integers beyond 2^53: each grid value is the typed number (as
+    # Python's exact int → float conversion rounds it), not a rounded integer divided by a float
+    # power of ten.
+    text = "9007199254740993e1:9007199254740995e1:1e1"
+    expected = [float(9007199254740993 * 10 + 10 * k) for k in range(3)]
+    assert heights(text) == expected
+
+
+def refusal(call, *args) -> InputError:
+    with pytest.raises(InputError) as caught:
+        call(*args)
+    return caught.value
+
+
+from rotframe.parsing import (ANGLE, AZIMUTH_FORMATS, LATITUDE_FORMATS, MASS, MAX_VALUE_LENGTH, SPEED,  # noqa: E402
+                              parse_azimuth, parse_vector)
+
+SWEEP_FORMS = "a value, a list a,b,c or a grid START:STOP:STEP"
+VECTOR_FORMS = f"three components S,E,U, each {SPEED.examples}"
+
+
+@pytest.mark.parametrize("call, args, flag, expected", [
+    # too long: refused before reading, naming the option and what it accepts
+    (parse_latitude, ("4" * (MAX_VALUE_LENGTH + 1), "--lat0"), "--lat0", LATITUDE_FORMATS),
+    (parse_azimuth, (" " * MAX_VALUE_LENGTH + "N", "--az"), "--az", AZIMUTH_FORMATS),
+    (parse_sweep, ("1," * 40_000, "--height", HEIGHT), "--height", SWEEP_FORMS),
+    (parse_vector, ("1," * 400 + "1", "--velocity", SPEED), "--velocity", VECTOR_FORMS),
+    # not three components
+    (parse_vector, ("1,2", "--velocity", SPEED), "--velocity", VECTOR_FORMS),
+    (parse_vector, ("1,,2", "--velocity", SPEED), "--velocity", VECTOR_FORMS),
+    (parse_vector, ("1,2,3,4", "--velocity", SPEED), "--velocity", VECTOR_FORMS),
+    # a component, a grid's STOP or STEP that is not a quantity: the component's own refusal
+    (parse_vector, ("1,2,abc", "--velocity", SPEED), "--velocity", SPEED.examples),
+    (parse_vector, ("0,100 km/h,0", "--velocity", SPEED), "--velocity", "on every item"),
+    (quantity_parser(LENGTH), ("abc", "--height"), "--height", LENGTH.examples),
+    (parse_sweep, ("0:abc:1", "--height", HEIGHT), "--height", LENGTH.examples),
+    (parse_sweep, ("0:10:abc", "--height", HEIGHT), "--height", LENGTH.examples),
+    (parse_sweep, ("10:0:-abc", "--height", HEIGHT), "--height", LENGTH.examples),
+    (parse_sweep, ("10:100ft:10", "--height", HEIGHT), "--height", "on every item"),
+    (parse_sweep, ("0:10:0", "--height", HEIGHT), "--height", "STEP must be non-zero"),
+    (parse_sweep, ("0:3000000:1", "--height", HEIGHT), "--height", "makes 3000001 cases"),
+    (parse_sweep, ("45S,50°30'", "--lat", parse_latitude), "--lat", "write the hemisphere on every item"),
+])
+def test_every_refusal_names_its_option_and_what_it_accepts(call, args, flag, expected):
+    error = refusal(call, *args)
+    assert error.option == flag and expected in error.message
+
+
+def test_a_vector_may_be_three_components_of_the_longest_value():
+    longest = "1" + " " * (MAX_VALUE_LENGTH - 1)  # 200 characters each, 602 in all
+    assert parse_vector(",".join([longest] * 3), "--velocity", SPEED) == (1.0, 1.0, 1.0)
+    message = refusal(parse_vector, ",".join([longest] * 3) + " ", "--velocity", SPEED).message
+    assert "603 characters is too long (at most 602)" in message  # the vector's limit, not a component's
+
+
+def test_a_text_is_shown_whole_up_to_40_characters():
+    assert f"cannot read {'x' * 40!r} as" in refusal(parse_latitude, "x" * 40).message
+    assert f"cannot read {'x' * 40!r}... (41 characters) as" in refusal(parse_latitude, "x" * 41).message
+
+
+def test_the_wrong_dimension_is_said_in_words_or_as_base_dimensions():
+    assert "'100 kg' has the wrong dimension (a mass);" in refusal(parse_quantity, "100 kg", "--height", LENGTH).message
+    assert "(a speed);" in refusal(parse_quantity, "3 km/h", "--mass", MASS).message
+    message = refusal(parse_quantity, "1 m*kg", "--height", LENGTH).message
+    assert "has the wrong dimension ([length]^1 [mass]^1);" in message
+
+
+@pytest.mark.parametrize("text, kind, si", [
+    ("1 kyds", LENGTH, 914.4),      # kilo-yards: a prefix, a two-letter name and a plural s
+    ("1 kins", LENGTH, 25.4),       # kilo-inches
+    ("2 klbs", MASS, 907.18474),    # kilo-pounds of 0.45359237 kg
+])
+def test_prefixed_plurals_of_short_names_outside_the_table_are_read_by_pint(text, kind, si):
+    parsing._load_table()
+    assert text.split()[1] not in parsing._table  # not a table entry: pint reads it
+    assert parse_quantity(text, "--x", kind) == si
+
+
+@pytest.mark.parametrize("text, degrees", [
+    ("N4deg", 4.0), ("S5d30m", -5.5),        # one digit after the hemisphere letter, then a letter
+    ("45deg", 45.0), ("48deg51'24\"N", 48 + 51 / 60 + 24 / 3600), ("45 deg 30' S", -45.5),
+])
+def test_latitudes_in_degrees_spelled_deg_or_d(text, degrees):
+    assert parse_latitude(text) == pytest.approx(degrees, rel=1e-15)
+
+
+@pytest.mark.parametrize("text", ["45E", "45 W", "45 East", "48°51'24\"E", "45 west"])
+def test_a_longitude_letter_is_named_as_such(text):
+    assert "E and W name a longitude" in refusal(parse_latitude, text, "--lat").message
+
+
+@pytest.mark.parametrize("text", ["45°60'", "45°60'0\"", "45 60", "45°30'60\"", "45°60.5'"])
+def test_minutes_and_seconds_of_60_are_refused(text):
+    assert "minutes and seconds must be below 60" in refusal(parse_latitude, text, "--lat").message
+
+
+def test_a_signed_latitude_with_marks_counts_as_marked_beside_a_southern_one():
+    assert list(parse_sweep("45S,-50°30'", "--lat", parse_latitude)) == [-45.0, -50.5]
+    assert list(parse_sweep("-50°30',45S", "--lat", parse_latitude)) == [-50.5, -45.0]
+
+
+def test_an_azimuth_outside_0_to_360_is_shown_in_degrees_when_it_has_a_unit():
+    assert refusal(parse_azimuth, "400 deg").message.startswith("'400 deg' (400°) is outside 0 to 360;")
+    assert refusal(parse_azimuth, "7 rad").message.startswith("'7 rad' (401.07°) is outside 0 to 360;")
+    assert refusal(parse_azimuth, "400").message.startswith("'400' is outside 0 to 360;")
+    assert refusal(parse_azimuth, "-1").message.startswith("'-1' is outside 0 to 360;")
+
+
+def test_an_azimuth_of_minus_zero_is_north_as_plus_zero():
+    for text in ("-0", "-0 deg", "-0.0"):
+        assert math.copysign(1.0, parse_azimuth(text)) == 1.0
+
+
+def test_a_grid_of_heights_gets_no_degrees_minutes_seconds_hint():
+    for text in ("48:50", "48:50:46", "48:50:0"):
+        message = refusal(parse_sweep, text, "--height", HEIGHT).message
+        assert "°" not in message and "′" not in message, message
+    message = refusal(parse_sweep, "48:50", "--lat", parse_latitude).message
+    assert message == ("'48:50': write a grid as START:STOP:STEP, e.g. 0:90:15; "
+                       "for 48°50′ write 48°50'N or '48 50'")
+
+
+def test_a_step_leading_away_from_stop_is_said_so_however_small_the_span():
+    # (STOP − START)/STEP underflows to −0 here; the product keeps its sign
+    message = refusal(parse_sweep, "0:1e-300:-1e300", "--height", HEIGHT).message
+    assert "STEP must lead from START to STOP" in message
+
+
+def test_the_note_of_a_one_latitude_grid_gives_both_spellings():
+    sweep = parse_sweep("48:48:30", "--lat", parse_latitude)
+    assert sweep.notes == ["'48:48:30' is read as a grid with one latitude, 48°; "
+                           "for 48°48′30″ write 48°48'30\"N or '48 48 30'"]
+
+
+def test_a_list_item_that_is_not_a_quantity_is_refused_by_name():
+    for text in ("10,abc,20 ft", "5,1:2:1", "10,1:2,20 ft"):
+        bad = text.split(",")[1]
+        error = refusal(parse_sweep, text, "--height", HEIGHT)
+        assert error.option == "--height" and error.message.startswith(f"cannot read {bad!r};")
+
+
+@pytest.mark.parametrize("call, args, flag, typename, expected", [
+    (parse_latitude, (45, "--lat"), "--lat", "int", LATITUDE_FORMATS),
+    (parse_quantity, (3.0, "--height", LENGTH), "--height", "float", LENGTH.examples),
+    (quantity_parser(LENGTH), (7, "--h"), "--h", "int", LENGTH.examples),
+    (parse_sweep, (None, "--height", HEIGHT), "--height", "NoneType", SWEEP_FORMS),
+    (parse_azimuth, (90, "--az"), "--az", "int", AZIMUTH_FORMATS),
+    (parse_vector, (b"1,2,3", "--v", SPEED), "--v", "bytes", VECTOR_FORMS),
+])
+def test_what_is_not_text_is_refused_naming_its_type(call, args, flag, typename, expected):
+    # the Python API can be handed numbers: refused as a user error, not a TypeError
+    error = refusal(call, *args)
+    assert error.option == flag and error.message == f"expected text, not {typename}; expected {expected}"
+
+
+from rotframe.parsing import UNIT_SYNTAX  # noqa: E402
+
+EX = LENGTH.examples
+
+
+@pytest.mark.parametrize("text, message", [
+    ("nan", f"'nan' is not a finite number; expected {EX}"),
+    ("-inf", f"'-inf' is not a finite number; expected {EX}"),
+    ("1e999", f"'1e999' is not a finite number; expected {EX}"),
+    ("1e999 m", f"'1e999 m' is not a finite number; expected {EX}"),
+    ("1e999999999 m", f"'1e999999999 m' is not a finite number; expected {EX}"),  # beyond Decimal's exponents
+    ("10 parsec", f"unknown unit 'parsec' in '10 parsec'; expected {EX}"),
+    ("10 m2", f"unknown unit 'm2' in '10 m2' (write powers as m^2); expected {EX}"),
+    ("10 m22", f"unknown unit 'm22' in '10 m22'; expected {EX}"),
+    ("10 m 2", f"cannot read '10 m 2': {UNIT_SYNTAX}; expected {EX}"),
+    ("1 m s", f"cannot read '1 m s': {UNIT_SYNTAX}; expected {EX}"),
+    ("10 1 m", f"cannot read '10 1 m': {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m/", f"cannot read '10 m/': {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m⁻", f"cannot read '10 m⁻': {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m^10", f"cannot read '10 m^10': powers are single digits; {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m^", f"cannot read '10 m^': powers are single digits; {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m**-", f"cannot read '10 m**-': powers are single digits; {UNIT_SYNTAX}; expected {EX}"),
+    ("10 m²²", f"cannot read '10 m²²': powers are single digits; {UNIT_SYNTAX}; expected {EX}"),
+    ("1 " + "a" * 41, f"cannot read {'1 ' + 'a' * 38!r}... (43 characters): a unit name has at most 40 characters; "
+                      f"expected {EX}"),
+    ("1 " + "*".join(["m"] * 9), f"cannot read '1 m*m*m*m*m*m*m*m*m': at most 8 unit names in one unit; expected {EX}"),
+    ("abc", f"cannot read 'abc'; expected {EX}"),
+    ("10 /m", f"cannot read '10 /m'; expected {EX}"),
+    ("10 (m)", f"cannot read '10 (m)'; expected {EX}"),
+    ("7e-5 1/s", f"'7e-5 1/s' has the wrong dimension (a rate (per time)); expected {EX}"),
+    ("10 1/m", f"'10 1/m' has the wrong dimension ([length]^-1); expected {EX}"),
+])
+def test_the_unit_readers_refusals_say_what_is_wrong_and_what_is_accepted(text, message):
+    error = refusal(parse_quantity, text, "--drop", LENGTH)
+    assert error.option == "--drop" and error.message == message
+
+
+@pytest.mark.parametrize("text, metres", [
+    ("1 m/s*s", 1.0), ("1 km^-1*km^2", 1000.0), ("2 ft^2/ft", 0.6096), ("10 m^+1", 10.0), ("10 m^−1*m^2", 10.0),
+    ("10 m·s/s", 10.0), ("10 m⋅s×s/s/s", 10.0), ("1 mm⁻¹·mm²", 0.001), ("1e-999999999 m", 0.0), ("3 m ** 1", 3.0),
+    ("1 kft", 304.8), ("5 in * in / ft", 5 * 0.0254 ** 2 / 0.3048), ("1/2 m", None),
+])
+def test_products_quotients_and_powers_of_units(text, metres):
+    if metres is None:
+        assert refusal(parse_quantity, text, "--drop", LENGTH).option == "--drop"
+    else:
+        assert parse_quantity(text, "--drop", LENGTH) == pytest.approx(metres, rel=1e-15, abs=0)
+
+
+from rotframe.parsing import ACCELERATION  # noqa: E402
+
+WORK_TEXTS = [
+    (parse_latitude, "48°51'24\"N"), (parse_latitude, "  -33.87  "), (parse_latitude, "48 51 24 S"),
+    (parse_latitude, "1e-05"), (parse_latitude, "N4deg"),
+    (lambda text: parse_quantity(text, "--g", ACCELERATION), "9.81 m/s^2"),
+    (lambda text: parse_quantity(text, "--g", ACCELERATION), "32.2 ft·s⁻²"),
+    (lambda text: parse_quantity(text, "--h", LENGTH), "1 mm⁻¹·mm²"),
+    (lambda text: parse_quantity(text, "--h", LENGTH), "2.5e3 ft"),
+    (heights, "10:100:10 ft"), (parse_azimuth, "45 deg"),
+    (lambda text: parse_vector(text, "--v", SPEED), "0,100,0 km/h"),
+]
+
+
+@pytest.mark.parametrize("read, text", WORK_TEXTS)
+def test_the_scanners_work_count_counts_every_character_read(read, text):
+    # _Scanner.steps is what the linear-work tests measure: it must count at least each
+    # character of a text that is read to its end (and a sweep or vector, which reads its parts
+    # more than once, at most 20 steps a character).
+    before = parsing._Scanner.steps
+    read(text)
+    work = parsing._Scanner.steps - before
+    assert len(text) <= work <= 20 * len(text), work
+
+
+def test_a_unit_name_of_40_characters_is_looked_up():
+    message = refusal(parse_quantity, "1 " + "a" * 40, "--h", LENGTH).message
+    assert message.startswith(f"unknown unit {'a' * 40!r} in ")
+
+
+def test_a_kind_whose_own_unit_cannot_be_read_is_a_programming_error():
+    # Kinds are declared by rotframe itself: a broken one is a ValueError, not a user's InputError
+    with pytest.raises(ValueError, match=r"^rotframe: the unit 'meter \^' of a Kind cannot be read: powers are "):
+        parse_quantity("1 m", "--x", parsing.Kind("meter ^", "x"))
+    error = refusal(parse_quantity, "1 m", "--x", parsing.Kind("furlong", "x"))
+    assert error.option == "unit" and error.message == "unknown unit 'furlong' in 'furlong'; expected furlong"
+
+
+def test_a_power_written_without_a_caret_is_hinted_for_any_name():
+    assert refusal(parse_quantity, "10 ft2", "--h", LENGTH).message == (
+        f"unknown unit 'ft2' in '10 ft2' (write powers as ft^2); expected {EX}")
+    assert parse_quantity("45 °", "--a", ANGLE) == 45.0 and parse_quantity("45 º", "--a", ANGLE) == 45.0
+
+
+@pytest.mark.parametrize("text", [
+    # just below the midpoints between 1 and the next float and between 10 and the one before:
+    # rounded to 28 digits first (Decimal's default) they would land on the other float
+    "1.000000000000000111022302462515654042", "9.999999999999999111821580299874767554",
+    "-1.000000000000000111022302462515654042",
+])
+def test_a_number_with_a_unit_is_read_to_as_many_digits_as_a_bare_one(text):
+    from decimal import Decimal
+
+    assert parse_quantity(text + " m", "--h", LENGTH) == float(Decimal(text)) == parse_quantity(text, "--h", LENGTH)
+    assert parse_quantity(text + " km", "--h", LENGTH) == float(Decimal(text) * 1000)
+
+
+TABLE_PROBE = """
+import sys
+from rotframe import parsing
+values = [parsing.parse_quantity(text, "--height", parsing.LENGTH) for text in ("100 ft", "0.3 km", "2 feet")]
+print(sorted(m for m in ("pint", "numpy", "scipy") if m in sys.modules), values)
+"""
+
+
+def test_names_in_the_table_are_read_without_pint():
+    # the shipped table answers for the names it lists: pint (a third of a one-liner's start-up)
+    # is not imported for them
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-c", TABLE_PROBE], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split("]", 1)[0] == "[" and "[30.48, 300.0, 0.6096]" in done.stdout
+
+
+@pytest.mark.parametrize("text, value", [("1e−5", 1e-5), ("4.5E−1", 0.45), ("−1e−5", -1e-5), ("+2e−3", 0.002)])
+def test_an_exponent_with_a_minus_sign_is_read(text, value):
+    # The exponent's minus may be the typographic − (U+2212) too; unsigned, it escaped as a
+    # ValueError ("internal error" on the command line), and with a unit as "not a finite number".
+    assert parse_latitude(text) == value
+    assert parse_quantity(text, "--h", LENGTH) == value and is_bare_number(text)
+    assert parse_quantity(text + " m", "--h", LENGTH) == value
+    assert parse_quantity(text + " km", "--h", LENGTH) == pytest.approx(value * 1000, rel=1e-15)
+    if value >= 0:
+        assert parse_azimuth(text) == value
