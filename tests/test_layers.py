@@ -8,6 +8,7 @@ the check holds for editable and ordinary installs alike).
 
 import ast
 import importlib.util
+import os
 import pkgutil
 
 import pytest
@@ -213,3 +214,29 @@ def test_layers_import_only_downward():
     upward = sorted((a, b) for a, targets in import_graph().items() for b in targets
                     if b != "rotframe" and _layer(b) > _layer(a))
     assert upward == []
+
+
+def test_test_ids_survive_a_second_collection():
+    """mutmut collects the tests again in its forked workers: a parametrize ids= list with
+    non-ASCII ids is re-escaped by pytest at every collection in one process, and a worker
+    then cannot find those tests (its mutants came out "suspicious", docs/mutation-readers.md).
+    The ids of the mutation run's selection are the same at a second collection."""
+    import tomllib
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    with open(os.path.join(here, os.pardir, "scripts", "mutation.toml"), "rb") as handle:
+        selection = tomllib.load(handle)["tool"]["mutmut"]["pytest_add_cli_args_test_selection"]
+
+    class Ids:
+        def __init__(self):
+            self.ids = set()
+
+        def pytest_collection_modifyitems(self, items):
+            self.ids |= {item.nodeid for item in items}
+
+    first, second = Ids(), Ids()
+    root = os.path.join(here, os.pardir)
+    for collector in (first, second):
+        pytest.main(["-q", "--collect-only", "-p", "no:cacheprovider", "--rootdir", root,
+                     *(os.path.join(root, path) for path in selection)], plugins=[collector])
+    assert first.ids and first.ids == second.ids

@@ -119,7 +119,10 @@ QUANTITIES = [
 ]
 
 
-@pytest.mark.parametrize("text, kind, si", QUANTITIES, ids=[q[0] for q in QUANTITIES])
+# pytest.param ids, not ids=[...]: pytest re-escapes an ids= list's non-ASCII ids at every
+# collection in one process (µ, °, ² twice escaped), and mutmut's forked workers, collecting
+# again, could not find these tests (docs/mutation-readers.md, "suspicious").
+@pytest.mark.parametrize("text, kind, si", [pytest.param(*q, id=q[0]) for q in QUANTITIES])
 def test_quantities_convert(text, kind, si):
     assert parse_quantity(text, "--x", kind) == pytest.approx(si, rel=1e-15)
 
