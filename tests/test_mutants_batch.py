@@ -293,7 +293,7 @@ def read_all(stream, source):
 def test_chain_reads_as_the_joined_text_would():
     """_Chain(head, rest) puts back what was peeked: every read must match one stream of head + rest."""
     calls = [("readline", -1), ("readline", 2), ("read", 3), ("readline", None), ("read", 0), ("readline", 5),
-             ("read", 7), ("readline", 1), ("read", -1), ("readline", -1), ("read", None)]
+             ("readline", 0), ("read", 7), ("readline", 1), ("read", -1), ("readline", -1), ("read", None)]
     for head in ("", "ab", "ab\n", "a\nbc\nd", "abcdefgh", "\n\n", "abc\ndefghij\nk"):
         for rest in ("", "xy\nz", "\nxyz\n", "uvwxyz\nq\n"):
             for start in range(len(calls)):
@@ -638,3 +638,13 @@ def test_a_json_record_cut_by_a_piece_exactly_at_the_bound_is_read_on(monkeypatc
     # the first piece (64 KiB) ends 100 characters into the record: not beyond the bound, so more is read
     text = "[" + " " * (65536 - 1 - 100) + '{"name": "' + "n" * 150 + '"}]'
     assert read(text) == [(1, {"name": "n" * 150})]
+
+
+def test_a_blank_start_is_looked_past_in_bounded_reads_and_nothing_is_lost():
+    """Past a blank start the look-ahead reads on in pieces, not the whole file (it streams)."""
+    text = "\n" * 100 + '{"height": 1}\n' * 10_000
+    stream = io.StringIO(text)
+    head = batch._peek(stream, "x.jsonl")
+    assert head.strip() and text.startswith(head) and stream.tell() == len(head) < 10_000
+    records = list(batch.read_records("x.jsonl", io.StringIO(text)))
+    assert len(records) == 10_000 and records[0] == (101, {"height": "1"}) and records[-1][0] == 10_100
