@@ -648,3 +648,28 @@ def test_a_blank_start_is_looked_past_in_bounded_reads_and_nothing_is_lost():
     assert head.strip() and text.startswith(head) and stream.tell() == len(head) < 10_000
     records = list(batch.read_records("x.jsonl", io.StringIO(text)))
     assert len(records) == 10_000 and records[0] == (101, {"height": "1"}) and records[-1][0] == 10_100
+
+
+class _Reads(io.StringIO):
+    """A text stream that counts its reads and refuses to be read on and on at its end."""
+
+    def __init__(self, text):
+        super().__init__(text)
+        self.reads = 0
+
+    def read(self, size=-1):
+        self.reads += 1
+        assert self.reads <= 50, "read again and again at the end of the file"
+        return super().read(size)
+
+
+@pytest.mark.parametrize("text, last", [
+    ('[{"height": 1}, {"hei', "'x.json': record 2 is not valid JSON ("),
+    ('[{"height": 1}   \n', "'x.json': expected ',' or ']' after record 1"),
+    ('[{"height": 1},\n\n', "'x.json': record 2 is not valid JSON (")])
+def test_a_json_array_cut_short_ends_with_an_error_record_after_reading_its_end_once(text, last):
+    stream = _Reads(text)
+    got = list(batch.read_records("x.json", stream))
+    assert got[0] == (1, {"height": "1"}) and len(got) == 2 and got[1][0] == 2
+    assert got[1][1].startswith(last) and got[1][1].endswith("; the rest of the file is not read")
+    assert stream.reads <= 4  # the look-ahead, the first piece and the end (a read of "") once or twice
