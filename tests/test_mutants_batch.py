@@ -119,6 +119,42 @@ def batch_json(tmp_path, command, text, *args, name="in.csv"):
 UNCLOSED = 'has a " that opens a quoted cell which does not close into a row'
 
 
+# First in the file: under the mutants these catch, the reader reads "" at the end forever, and the
+# tests after them would hang (pytest -x stops at the first failure).
+class _Reads(io.StringIO):
+    """A text stream that counts its reads and refuses to be read on and on at its end."""
+
+    def __init__(self, text):
+        super().__init__(text)
+        self.reads = 0
+
+    def read(self, size=-1):
+        self.reads += 1
+        assert self.reads <= 50, "read again and again at the end of the file"
+        return super().read(size)
+
+
+@pytest.mark.parametrize("text, last", [
+    ('[{"height": 1}, {"hei', "'x.json': record 2 is not valid JSON ("),
+    ('[{"height": 1}   \n', "'x.json': expected ',' or ']' after record 1"),
+    ('[{"height": 1},\n\n', "'x.json': record 2 is not valid JSON (")])
+def test_a_json_array_cut_short_ends_with_an_error_record_after_reading_its_end_once(text, last):
+    stream = _Reads(text)
+    got = list(batch.read_records("x.json", stream))
+    assert got[0] == (1, {"height": "1"}) and len(got) == 2 and got[1][0] == 2
+    assert got[1][1].startswith(last) and got[1][1].endswith("; the rest of the file is not read")
+    assert stream.reads <= 4  # the look-ahead, the first piece and the end (a read of "") once or twice
+
+
+@pytest.mark.parametrize("text", ["", "\n\n  \t\n", "\n" * 5000])
+def test_a_blank_file_is_refused_after_reading_its_end_once(text):
+    stream = _Reads(text)
+    with pytest.raises(InputError) as caught:
+        list(batch.read_records("x.csv", stream))
+    assert caught.value.message == "'x.csv' is empty; expected CSV with a header line, JSON Lines or a JSON array"
+    assert stream.reads <= 4  # 64 characters, then pieces of 4096, then the end ("") once
+
+
 def test_csv_rows_are_numbered_by_data_line_and_blank_lines_keep_the_numbering():
     got = read("height,lat\n100, 45 \n\n , \n 200 ,30\n")
     assert got == [(0, ("height", "lat")), (1, {"height": "100", "lat": "45"}), (4, {"height": "200", "lat": "30"})]
@@ -649,27 +685,3 @@ def test_a_blank_start_is_looked_past_in_bounded_reads_and_nothing_is_lost():
     records = list(batch.read_records("x.jsonl", io.StringIO(text)))
     assert len(records) == 10_000 and records[0] == (101, {"height": "1"}) and records[-1][0] == 10_100
 
-
-class _Reads(io.StringIO):
-    """A text stream that counts its reads and refuses to be read on and on at its end."""
-
-    def __init__(self, text):
-        super().__init__(text)
-        self.reads = 0
-
-    def read(self, size=-1):
-        self.reads += 1
-        assert self.reads <= 50, "read again and again at the end of the file"
-        return super().read(size)
-
-
-@pytest.mark.parametrize("text, last", [
-    ('[{"height": 1}, {"hei', "'x.json': record 2 is not valid JSON ("),
-    ('[{"height": 1}   \n', "'x.json': expected ',' or ']' after record 1"),
-    ('[{"height": 1},\n\n', "'x.json': record 2 is not valid JSON (")])
-def test_a_json_array_cut_short_ends_with_an_error_record_after_reading_its_end_once(text, last):
-    stream = _Reads(text)
-    got = list(batch.read_records("x.json", stream))
-    assert got[0] == (1, {"height": "1"}) and len(got) == 2 and got[1][0] == 2
-    assert got[1][1].startswith(last) and got[1][1].endswith("; the rest of the file is not read")
-    assert stream.reads <= 4  # the look-ahead, the first piece and the end (a read of "") once or twice
