@@ -29,7 +29,7 @@ TIMEOUT_S = int(os.environ.get("ROTFRAME_RECHECK_TIMEOUT_S", "600"))
 
 def survivors(stage: str) -> list[str]:
     done = subprocess.run([os.path.join(stage, ".venv", "bin", "mutmut"), "results"], cwd=stage,
-                          capture_output=True, text=True, check=True)
+                          capture_output=True, text=True, errors="replace", check=True)
     return [line.split(":")[0].strip() for line in done.stdout.splitlines() if line.rstrip().endswith("survived")]
 
 
@@ -52,7 +52,8 @@ def main(argv: list[str]) -> int:
         copied.append(os.path.relpath(target, mutants))
     python = os.path.join(STAGE, ".venv", "bin", "python")
     clean = subprocess.run([python, "-m", "pytest", "-q", "-p", "no:cacheprovider", *copied], cwd=mutants,
-                           env={**os.environ, "MUTANT_UNDER_TEST": "", "PYTHONPATH": mutants}, capture_output=True, text=True)
+                           env={**os.environ, "MUTANT_UNDER_TEST": "", "PYTHONPATH": mutants}, capture_output=True,
+                           text=True, errors="replace")
     if clean.returncode != 0:  # a test that fails without a mutant kills nothing
         print(clean.stdout[-3000:])
         print("the tests fail with no mutant switched on")
@@ -62,7 +63,7 @@ def main(argv: list[str]) -> int:
         env = {**os.environ, "MUTANT_UNDER_TEST": name, "PYTHONPATH": mutants}
         try:
             done = subprocess.run([python, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *copied], cwd=mutants,
-                                  env=env, capture_output=True, text=True, timeout=TIMEOUT_S)
+                                  env=env, capture_output=True, text=True, errors="replace", timeout=TIMEOUT_S)
             killed = done.returncode != 0
         except subprocess.TimeoutExpired:
             # Not a kill: on a loaded machine the unmutated tests can take this long too
