@@ -197,3 +197,109 @@ class TestSphereStartErrorsScalar:
         assert top.status == sphere.FOUND
         assert top.time_s == pytest.approx(ref.fly([0.0, 0.0, 10.0], [0.0, 0.0, 0.25], 45.0, 9.80665,
                                                    7.292115e-5).apex.time, rel=1e-10)
+
+
+# ── the apex search's bound on |ä| over a step (_Problem.jerk_rate_bound) ────────────────
+
+
+def exact_jerk_rate(e, r, v):
+    """ä (m/s⁴) in the rotating local frame at (r, v), from the equation of motion
+    a = −∇Φ − 2ω⃗ × v (Φ: point-mass gravity and the centrifugal potential, the reference
+    Earth ``e``): ȧ = −H v − 2ω⃗ × a and ä = −D³Φ[v, v] − H a − 2ω⃗ × ȧ (H = Hess Φ; the
+    centrifugal potential is quadratic, so D³Φ is gravity's alone)."""
+    w = e.omega * e.n_hat
+    d = e.r_c + r
+    dn = np.linalg.norm(d)
+    gm = e.gm
+    hess = gm * (np.eye(3) / dn**3 - 3.0 * np.outer(d, d) / dn**5) - e.omega**2 * (np.eye(3) - np.outer(e.n_hat, e.n_hat))
+    a = ref.gravity_difference(e, r) - np.cross(w, np.cross(w, r)) - 2.0 * np.cross(w, v) - np.array([0.0, 0.0, e.g])
+    dv = d @ v
+    third = gm * (-3.0 * dv * v / dn**5 - 3.0 * (dv * v + (v @ v) * d) / dn**5 + 15.0 * dv * dv * d / dn**7)
+    adot = -hess @ v - 2.0 * np.cross(w, a)
+    return -third - hess @ a - 2.0 * np.cross(w, adot)
+
+
+class TestSphereApexJerkBound:
+    """The apex search steps v_z with a rigorous bound B ≥ |ä| over each step: B must hold
+    (the search's guarantee) and, where the rotation is slow, be close to |ä| (a loose B
+    only makes more, shorter steps). |ä| comes from the equation of motion along DOP853
+    flights of tests/reference_sphere.py."""
+
+    def steps_of_the_search(self, monkeypatch, start, velocity, lat, g, w, radius):
+        calls = []
+        original = sphere._Problem.jerk_rate_bound
+
+        def recording(self, st, tau):
+            bound = original(self, st, tau)
+            calls.append((float(st.t), float(tau), float(bound)))
+            return bound
+
+        monkeypatch.setattr(sphere._Problem, "jerk_rate_bound", recording)
+        top = sphere.apex(start, velocity, lat, g, w, radius)
+        monkeypatch.undo()
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        assert top.time_s == pytest.approx(flight.apex.time, rel=1e-12)
+        assert calls
+        ratios = []
+        for t, tau, bound in calls:
+            worst = 0.0
+            for s in np.linspace(t, min(t + tau, flight.landing.time), 41):
+                v = flight.v0 - np.array([0.0, 0.0, g * s]) + flight.solution.sol(s)[3:]
+                worst = max(worst, np.linalg.norm(exact_jerk_rate(flight.earth, flight.position(s), v)))
+            ratios.append(bound / worst)
+        return ratios
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", [
+        ((0.0, 0.0, 10.0), (20.0, 0.0, 30.0), 30.0, 1.0, 3e-3, 5e5),  # a fast-spinning small planet, k/g₀ ≈ 0.8
+        ((0.0, 0.0, 10.0), (0.0, 0.0, 5.0), 90.0, 3.7, 3e-3, 1e5),  # the same at its pole
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 3000.0), 45.0, 9.80665, 0.0, 6.371e6),  # a fast shot, no rotation
+    ])
+    def test_the_bound_holds_over_every_step(self, monkeypatch, start, velocity, lat, g, w, radius):
+        ratios = self.steps_of_the_search(monkeypatch, start, velocity, lat, g, w, radius)
+        assert min(ratios) >= 1.0
+
+    @pytest.mark.parametrize("start, velocity, lat", [
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 50.0), 45.0),
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 50.0), 0.0),
+        ((0.0, 0.0, 20.0), (30.0, -40.0, 50.0), -60.0),
+    ])
+    def test_on_the_earth_the_bound_is_close(self, monkeypatch, start, velocity, lat):
+        # |ä| ≈ 2g²/R there, and B's leading term is h·A ≈ (2g/R)·g: within a few per cent.
+        ratios = self.steps_of_the_search(monkeypatch, start, velocity, lat, 9.80665, 7.292115e-5, 6.371e6)
+        assert 1.0 <= min(ratios) and max(ratios) <= 1.05
+
+    @pytest.mark.parametrize("speed, g, radius", [(10000.0, 9.80665, 6.371e6), (3000.0, 9.80665, 6.371e6),
+                                                  (4.0, 0.01, 1000.0)])
+    def test_the_bound_is_sharp_for_a_radial_start_without_rotation(self, speed, g, radius):
+        # Radial motion r(t) in 1/r gravity: r̈ = −GM/r², so d⁴r/dt⁴ = 2(GM)²/r⁵ + 6GM ṙ²/r⁴ —
+        # exactly the bound at the start over a step of zero (ω = 0, on the ground).
+        problem = sphere._Inputs((0.0, 0.0, 0.0), (0.0, 0.0, speed), 45.0, g, 0.0, radius).problem()
+        bound = problem.jerk_rate_bound(problem.start("apex"), 0.0)
+        gm = g * radius * radius
+        assert bound == pytest.approx(2.0 * gm * gm / radius**5 + 6.0 * gm * speed * speed / radius**4, rel=1e-11)
+
+
+class TestSphereFinalStep:
+    """_Problem.final: the time and position exactly τ after a state (the apex search's
+    finishing step when it is too long for a quadratic extrapolation): the time to
+    rounding, the position against DOP853."""
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", [
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 50.0), 45.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 3000.0), -45.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.0), (0.0, 7000.0, 1000.0), -30.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.5), (0.02, 0.0, 0.05), 30.0, 0.01, 0.0, 1000.0),  # √g₀ = 0.1: χ grows slower than t
+        ((0.0, 0.0, 10.0), (20.0, 0.0, 30.0), 30.0, 1.0, 3e-3, 5e5),
+    ])
+    def test_time_and_position_tau_later(self, start, velocity, lat, g, w, radius):
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        problem = sphere._Inputs(start, velocity, lat, g, w, radius).problem()
+        for fraction in (0.3, 0.8):
+            t = fraction * flight.landing.time
+            st = problem.state(problem.chi_at(t), need=("height",))
+            for step in (1e-5, 1e-3, 1e-2):
+                tau = step * t
+                t_end, r_end = problem.final(st, tau)
+                assert abs(t_end - (t + tau)) <= 4 * np.finfo(float).eps * (t + tau)
+                want = flight.position(t + tau)
+                assert np.max(np.abs(np.array(r_end) - want)) <= 1e-12 * np.linalg.norm(want)
