@@ -153,8 +153,10 @@ def _agm(xp, b0, c0=None):
     a, b = one, b0
     c = xp.sqrt(xp.maximum(0.0, (1.0 - b0) * (1.0 + b0))) if c0 is None else c0
     a_list, c_list = [a], [c]
-    for _ in range(_AGM_STEPS):
-        if not xp.any(c > 1e-17 * a):
+    for step in range(_AGM_STEPS):
+        # At least one step: c₁ = c₀²/4a₁ is the leading term of 1 − AGM = Σ_{n≥1} c_n even
+        # when c₀ itself is below the stop (a tiny amplitude: 2K/π − 1 ≈ m/4, not 0).
+        if step and not xp.any(c > 1e-17 * a):
             break
         a, b = 0.5 * (a + b), xp.sqrt(a * b)
         c = c * c / (4.0 * a)
@@ -214,7 +216,11 @@ def amplitude_functions(xp, ratio):
         s = s + 2.0 ** (n - 1) * c * c
     deficit = sum(c_list[1:], 0.0 * m)
     one_minus_p = m + s - 2.0 * m * s
-    f = one_minus_p / (4.0 * m * (1.0 - m))
+    # F = 3/8 + (9/64) m + O(m²): below m = 1e-17 that is 3/8 to rounding, and the quotient
+    # would lose its digits (m subnormal for x₀/L < 1e-154) or be 0/0 (m = 0 below 1e-162).
+    small = m < 1e-17
+    safe_m = xp.where(small, 0.5, m)
+    f = xp.where(small, 0.375 + 0.140625 * m, one_minus_p / (4.0 * safe_m * (1.0 - safe_m)))
     return theta0, xp.pi / (2.0 * agm), deficit / agm, f, one_minus_p, 0.5 * _x_minus_sin(2.0 * theta0, xp)
 
 

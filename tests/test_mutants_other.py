@@ -375,6 +375,42 @@ class TestFoucaultAgainstMpmath:
         assert wide.max_minor_axis_1pct_m == 0.0 and wide.max_minor_axis_10pct_m == 0.0
 
 
+
+class TestFoucaultTinySwings:
+    """Tiny amplitudes (x₀/L down to where m = sin²(θ₀/2) leaves the floats): the period's
+    change 2K/π − 1 ≈ m/4 keeps its digits, and nothing divides 0 by 0."""
+
+    @pytest.mark.parametrize("x0", [1e-15, 1e-9, 3e-7])
+    def test_the_period_effect_of_a_tiny_swing(self, x0):
+        # x₀/L = 1.5e-17: c₀ = sin(θ₀/2) is below the AGM's stop, but c₁ = c₀²/4a₁ is the
+        # whole of 1 − AGM. mpmath at 80 digits: 2K/π − 1 ≈ 1e-35 keeps 45 of them.
+        with mpmath.workdps(80):
+            m = mpmath.sin(mpmath.asin(mpmath.mpf(x0) / 67) / 2) ** 2
+            want = float(2 * mpmath.ellipk(m) / mpmath.pi - 1)
+        one = foucault.foucault(67.0, 48.85, x0)
+        assert one.period_effect == pytest.approx(want, rel=1e-13, abs=0)
+        both = foucault.foucault(67.0, 48.85, np.array([x0, 3.35]))
+        assert both.period_effect[0] == pytest.approx(want, rel=1e-13, abs=0)
+
+    @pytest.mark.parametrize("x0", [1e-150, 1e-160, 1e-170])
+    def test_a_swing_whose_m_underflows_has_the_small_swing_limits(self, x0):
+        # m ≈ (x₀/2L)² is subnormal or 0 here: Airy's factor F is its limit 3/8.
+        with np.errstate(divide="raise", invalid="raise"):  # underflow is expected
+            for r in (foucault.foucault(67.0, 48.85, x0), foucault.foucault(67.0, 48.85, np.array([x0, 3.35]))):
+                fields = {name: float(np.ravel(value)[0]) for name, value in r._asdict().items()}
+                assert not any(math.isnan(v) for v in fields.values())
+                wz = fields["precession_rate_deg_h"]
+                assert fields["precession_rate_rest_deg_h"] == wz
+                assert fields["precession_rate_total_deg_h"] == pytest.approx(wz, rel=1e-15)
+                # 1 − P ≈ (3/2) m and 2K/π − 1 ≈ m/4, m ≈ (x₀/2L)²: subnormal or 0.
+                m = (x0 / 134.0) ** 2
+                assert -1.51 * m - 1e-320 <= fields["amplitude_effect"] <= 0.0
+                assert 0.0 <= fields["period_effect"] <= 0.26 * m + 1e-320
+                # Airy: −F h/L² with h ≈ ω_z x₀² + (2/3) ω_h x₀³/L, F = 3/8.
+                assert abs(fields["airy_rate_deg_h"]) <= 0.375 * abs(wz) * (x0 / 67.0) ** 2 * 1.01 + 1e-300
+
+
+
 # ── platform: limits, error fields, accuracy ────────────────────────────────
 
 
@@ -463,7 +499,7 @@ class TestStationFields:
         assert result.landing_angle_deg == pytest.approx(math.degrees(math.atan2(y, x)), rel=1e-8)
         ground = math.atan2(y, x) + omega * t  # the landing point seen from the ground
         assert result.ground_angle_deg == pytest.approx(math.degrees(ground), rel=1e-9)
-        assert result.ground_angle_deg == pytest.approx(math.degrees(math.acos(r / radius)), rel=1e-13)
+        assert result.ground_angle_deg == pytest.approx(math.degrees(math.acos(r / radius)), rel=1e-13, abs=0)
         assert result.omega_rad_s == omega and result.perturbation == height / radius
         assert platform.station(radius, -omega, height).omega_rad_s == -omega
 
