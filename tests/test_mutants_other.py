@@ -331,7 +331,10 @@ class TestFoucaultAgainstMpmath:
              (10.0, -30.0, 2.0, 3600.0, 9.81, 1e-3, 0.05),
              (5.0, 0.0, 0.5, 1000.0, 3.7, 2e-4, -0.01),
              (1.0, 90.0, 0.6, None, 9.8, -5e-4, 0.0),
-             (3.0, 10.0, 0.9, 0.0, 9.8, 3e-3, 0.2)]
+             (3.0, 10.0, 0.9, 0.0, 9.8, 3e-3, 0.2),
+             # a fast-turning planet over half a second: the mean rate is the turn / 0.5 s,
+             # not the rate at the start (they differ by κt²/3 ≈ 2e-6 here)
+             (3.0, 10.0, 0.9, 0.5, 9.8, 0.05, 0.2)]
     LOOSE = {"anisotropy_effect", "max_minor_axis_1pct_m", "max_minor_axis_10pct_m"}
 
     @pytest.mark.parametrize("case", CASES)
@@ -409,6 +412,49 @@ class TestFoucaultTinySwings:
                 # Airy: −F h/L² with h ≈ ω_z x₀² + (2/3) ω_h x₀³/L, F = 3/8.
                 assert abs(fields["airy_rate_deg_h"]) <= 0.375 * abs(wz) * (x0 / 67.0) ** 2 * 1.01 + 1e-300
 
+
+
+class TestFoucaultLimitsAndErrors:
+    def test_x_minus_sin_keeps_its_digits_on_both_sides_of_the_switch(self):
+        # θ₀ − sin θ₀ cos θ₀ = ½(2θ₀ − sin 2θ₀): by its series below 2θ₀ = 0.5, directly above.
+        theta = np.concatenate([np.linspace(0.02, 0.2499999, 120), np.linspace(0.25, 0.8, 60)])
+        ratios = np.sin(theta)
+        got = foucault.amplitude_functions(np, ratios)[5]
+        with mpmath.workdps(50):
+            for r, value in zip(ratios, got):
+                th = mpmath.asin(mpmath.mpf(float(r)))
+                want = th - mpmath.sin(th) * mpmath.cos(th)
+                assert abs((value - want) / want) <= 3e-15, r
+
+    def test_a_planet_turning_at_one_radian_per_second_has_its_sidereal_day(self):
+        r = foucault.foucault(1.0, 30.0, 0.1, None, 9.8, 1.0)
+        assert r.duration_s == 2 * math.pi
+        assert r.plane_rotation_deg == pytest.approx(360.0 * 0.5, rel=1e-15)
+
+    NOMINAL = dict(length_m=5.0, lat_deg=45.0, amplitude_m=1.0, duration_s=100.0, g_m_s2=9.8,
+                   omega_rad_s=7e-5, minor_m=0.0)
+
+    @pytest.mark.parametrize("change, name, value, accepted", [
+        (dict(duration_s=None, omega_rad_s=0.0), "duration_s", 0.0, "given when omega_rad_s is 0"),
+        (dict(length_m=0.0), "length_m", 0.0, ""),
+        (dict(amplitude_m=-1.0), "amplitude_m", -1.0, ""),
+        (dict(amplitude_m=5.0), "amplitude_m", 5.0, "less than the length (x₀ < L)"),
+        (dict(duration_s=-1.0), "duration_s", -1.0, "a finite number >= 0"),
+        (dict(duration_s=math.inf), "duration_s", math.inf, ""),
+        (dict(g_m_s2=0.0), "g_m_s2", 0.0, ""),
+        (dict(omega_rad_s=math.nan), "omega_rad_s", math.nan, ""),
+        (dict(minor_m=math.inf), "minor_m", math.inf, ""),
+    ])
+    def test_each_refusal_names_its_option_and_value(self, change, name, value, accepted):
+        args = {**self.NOMINAL, **change}
+        error = refused(lambda: foucault.foucault(**args), name, value, accepted)
+        assert error.accepted
+
+    def test_a_push_wider_than_the_swing_names_both(self):
+        with pytest.raises(InvalidInput) as caught:
+            foucault.foucault(**{**self.NOMINAL, "minor_m": -1.5})
+        assert caught.value.parameters == ("minor_m", "amplitude_m") and caught.value.value == (-1.5, 1.0)
+        assert caught.value.accepted == "a minor half-axis: |minor_m| at most amplitude_m"
 
 
 # ── platform: limits, error fields, accuracy ────────────────────────────────
