@@ -303,3 +303,43 @@ class TestSphereFinalStep:
                 assert abs(t_end - (t + tau)) <= 4 * np.finfo(float).eps * (t + tau)
                 want = flight.position(t + tau)
                 assert np.max(np.abs(np.array(r_end) - want)) <= 1e-12 * np.linalg.norm(want)
+
+
+class TestSphereSitePrecision:
+    """site() to the last bits of the mpmath Earth of tests/reference_sphere.py, on both sides
+    of k/g = 10⁻² (two Newton steps from the series below, a safeguarded iteration above),
+    for the Earth and for fast-spinning planets (k/g = 0.24 and 0.9)."""
+
+    CASES = ([(lat, 9.80665, 7.292115e-5, 6.371e6) for lat in (10.0, 45.0, -60.0, 89.0, 0.0)]
+             + [(lat, 3.7, 3e-3, 1e5) for lat in (30.0, -70.0, 5.0)]
+             + [(lat, 9.0, math.sqrt(kg * 9.0 / 1e6), 1e6) for kg in (0.0099, 0.0101) for lat in (20.0, -50.0)]
+             + [(lat, 1.0, 3e-3, 1e5) for lat in (1.0, 40.0, -80.0)])
+
+    @pytest.mark.parametrize("lat, g, w, radius", CASES)
+    def test_g0_and_the_tilt(self, lat, g, w, radius):
+        e = ref.earth(lat, g, w, radius)
+        g0 = e.gm / radius**2
+        for one in (sphere.site(lat, g, w, radius), sphere.site(np.array([lat, 45.0]), g, w, radius)):
+            got_g0, got_eps = (float(np.ravel(v)[0]) for v in (one.g0_m_s2, one.tilt_rad))
+            assert abs(got_g0 - g0) <= 4.5e-16 * g0
+            assert abs(got_eps - e.eps) <= 1e-15 * abs(e.eps) + 1e-18
+
+
+class TestSphereLongArrays:
+    """An array of times whose rotation angles ωt run past 1 rad (and Kepler's z = αχ² past 1)
+    takes the closed forms for the large ones and the series for the others: each element is
+    the scalar call's value and the DOP853 flight's."""
+
+    def test_times_on_both_sides_of_one_radian(self):
+        r0, v0, lat, g, w, radius = (0.0, 0.0, 5.0), (20.0, -10.0, 200.0), 30.0, 1.0, 3e-3, 1e5
+        flight = ref.fly(list(r0), list(v0), lat, g, w, radius=radius)
+        times = np.array([0.02, 3.0, 60.0, 200.0, 320.0, 340.0, 0.999 * flight.landing.time])
+        assert w * times[0] < 1e-4 and w * times[-1] > 1.3
+        r, v = sphere.state_at(times, r0, v0, lat, g, w, radius)
+        for i, t in enumerate(times):
+            want = flight.position(t)
+            one_r, one_v = sphere.state_at(float(t), r0, v0, lat, g, w, radius)
+            got = np.array([r[j][i] for j in range(3)])
+            assert np.all(np.abs(got - np.array(one_r)) <= 1e-14 * np.abs(want))
+            assert np.all(np.abs(np.array([v[j][i] for j in range(3)]) - np.array(one_v)) <= 1e-14 * np.linalg.norm(one_v))
+            assert np.all(np.abs(got - want) <= 1e-11 * np.abs(want))
