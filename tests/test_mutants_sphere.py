@@ -6,6 +6,7 @@ or closed forms."""
 
 import math
 
+import mpmath
 import numpy as np
 import pytest
 
@@ -343,3 +344,51 @@ class TestSphereLongArrays:
             assert np.all(np.abs(got - np.array(one_r)) <= 1e-14 * np.abs(want))
             assert np.all(np.abs(np.array([v[j][i] for j in range(3)]) - np.array(one_v)) <= 1e-14 * np.linalg.norm(one_v))
             assert np.all(np.abs(got - want) <= 1e-11 * np.abs(want))
+
+
+class TestSphereSeriesToRounding:
+    """The rotation's θ-functions and Stumpff's C, S and H = ½ − C: series below 1 (as many
+    terms as rounding needs), closed forms above, against mpmath at 50 digits, on the float
+    path and inside an array (where the series branch is chosen element by element)."""
+
+    @staticmethod
+    def rotation_exact(theta):
+        t = mpmath.mpf(theta)
+        s, c = mpmath.sin(t), mpmath.cos(t)
+        return [s, 1 - c, t - s, s - t * c, t * t / 2 + 1 - c - t * s]
+
+    @staticmethod
+    def stumpff_exact(z):
+        z = mpmath.mpf(z)
+        if z > 0:
+            x = mpmath.sqrt(z)
+            c, s = (1 - mpmath.cos(x)) / z, (x - mpmath.sin(x)) / x**3
+        else:
+            x = mpmath.sqrt(-z)
+            c, s = (mpmath.cosh(x) - 1) / -z, (mpmath.sinh(x) - x) / x**3
+        return [c, s, mpmath.mpf(1) / 2 - c]
+
+    def test_rotation_functions(self):
+        from rotframe.core._backend import ScalarMath
+
+        tolerance = {"sin": 4e-16, "omc": 4e-16, "tms": 6e-16, "a2": 6e-16, "b2": 1.2e-15}
+        with mpmath.workdps(50):
+            for theta in [*np.geomspace(1e-8, 0.999, 80), -0.3, -1e-3, 1.0, 1.5, 3.0, 10.0]:
+                want = self.rotation_exact(theta)
+                for xp, value in ((ScalarMath, float(theta)), (np, np.array([theta, 1e-6])), (np, np.array([theta, 2.0]))):
+                    rotation = sphere._Rotation(xp, value)
+                    for name, exact in zip(("sin", "omc", "tms", "a2", "b2"), want):
+                        got = float(np.ravel(getattr(rotation, name))[0])
+                        assert abs((got - exact) / exact) <= tolerance[name], (name, theta)
+
+    def test_stumpff_functions(self):
+        from rotframe.core._backend import ScalarMath
+
+        zs = [*np.geomspace(1e-10, 0.999, 50), *(-np.geomspace(1e-10, 0.999, 50)), 1.0, 2.0, 30.0, -2.0, -30.0]
+        with mpmath.workdps(50):
+            for z in zs:
+                want = self.stumpff_exact(z)
+                for xp, value in ((ScalarMath, float(z)), (np, np.array([z, 1e-6])), (np, np.array([z, 3.0]))):
+                    got = sphere._stumpff(xp, value)
+                    for i, exact in enumerate(want):
+                        assert abs((float(np.ravel(got[i])[0]) - exact) / exact) <= 2.5e-15, (i, z)
