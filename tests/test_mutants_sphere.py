@@ -392,3 +392,21 @@ class TestSphereSeriesToRounding:
                     got = sphere._stumpff(xp, value)
                     for i, exact in enumerate(want):
                         assert abs((float(np.ravel(got[i])[0]) - exact) / exact) <= 2.5e-15, (i, z)
+
+
+class TestSphereSiteRefusals:
+    @pytest.mark.parametrize("args, name, value, accepted", [
+        ((45.0, 0.0), "g_m_s2", 0.0, "a finite number > 0"),
+        ((45.0, -9.8), "g_m_s2", -9.8, "a finite number > 0"),
+        ((45.0, math.inf), "g_m_s2", math.inf, "finite"),
+        ((45.0, 9.8, math.nan), "omega_rad_s", math.nan, "finite"),
+        ((45.0, 9.8, 7e-5, 0.0), "radius_m", 0.0, "a finite number > 0"),
+        ((45.0, 9.8, 7e-5, math.inf), "radius_m", math.inf, "finite"),
+    ])
+    def test_each_refusal_names_its_option_and_value(self, args, name, value, accepted):
+        for call in (lambda: sphere.site(*args), lambda: sphere.landing((0.0, 0.0, 1.0), (0.0, 0.0, 0.0), *args)):
+            with pytest.raises(InvalidInput) as info:
+                call()
+            error = info.value
+            assert error.parameter == name and accepted in error.accepted
+            assert (math.isnan(error.value) if math.isnan(value) else error.value == value)
