@@ -314,7 +314,9 @@ class TestSphereSitePrecision:
     CASES = ([(lat, 9.80665, 7.292115e-5, 6.371e6) for lat in (10.0, 45.0, -60.0, 89.0, 0.0)]
              + [(lat, 3.7, 3e-3, 1e5) for lat in (30.0, -70.0, 5.0)]
              + [(lat, 9.0, math.sqrt(kg * 9.0 / 1e6), 1e6) for kg in (0.0099, 0.0101) for lat in (20.0, -50.0)]
-             + [(lat, 1.0, 3e-3, 1e5) for lat in (1.0, 40.0, -80.0)])
+             + [(lat, 1.0, 3e-3, 1e5) for lat in (1.0, 40.0, -80.0)]
+             # a small body (g = 0.01 m/s²) spinning fast, k/g = 0.5 and 0.05: k·g is tiny there
+             + [(lat, 0.01, math.sqrt(k / 1000.0), 1000.0) for k in (0.005, 0.0005) for lat in (30.0, -60.0, 80.0)])
 
     @pytest.mark.parametrize("lat, g, w, radius", CASES)
     def test_g0_and_the_tilt(self, lat, g, w, radius):
