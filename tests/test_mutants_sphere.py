@@ -412,3 +412,13 @@ class TestSphereSiteRefusals:
             error = info.value
             assert error.parameter == name and accepted in error.accepted
             assert (math.isnan(error.value) if math.isnan(value) else error.value == value)
+
+    @pytest.mark.parametrize("lat", [90.0, -90.0])
+    def test_at_the_pole_a_rotation_past_break_up_is_refused(self, lat):
+        # ω²R = 4.5 > g = g₀ = 3.7 at the pole itself (float path: g₀ = g there, no solve).
+        for call in (lambda: sphere.site(lat, 3.7, 3e-3, 5e5),
+                     lambda: sphere.landing((0.0, 0.0, 10.0), (0.0, 0.0, 0.0), lat, 3.7, 3e-3, 5e5)):
+            with pytest.raises(InvalidInput) as info:
+                call()
+            assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
+            assert info.value.value == (3e-3, 5e5, 3.7, lat)
