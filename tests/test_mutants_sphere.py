@@ -422,3 +422,13 @@ class TestSphereSiteRefusals:
                 call()
             assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
             assert info.value.value == (3e-3, 5e5, 3.7, lat)
+
+    def test_in_an_array_of_sites_the_first_too_fast_one_is_named(self):
+        # the pole (k = 4.5 > g₀ = 3.7) refused, the equator (g₀ = g + k) fine
+        with pytest.raises(InvalidInput) as info:
+            sphere.site(np.array([0.0, 90.0, 90.0]), 3.7, 3e-3, 5e5)
+        assert info.value.index == (1,) and info.value.value == (3e-3, 5e5, 3.7, 90.0)
+
+    def test_a_planet_smaller_than_a_metre_is_a_planet(self):
+        e = ref.earth(45.0, 9.8, 7e-5, 0.5)
+        assert sphere.site(45.0, 9.8, 7e-5, 0.5).gm_m3_s2 == pytest.approx(e.gm, rel=1e-14)
