@@ -328,6 +328,21 @@ class TestSphereSitePrecision:
             assert abs(got_eps - e.eps) <= 1e-15 * abs(e.eps) + 1e-18
 
 
+    @pytest.mark.parametrize("lat", [80.0, 70.0, -60.0])
+    def test_a_site_where_the_spin_outweighs_gravity(self, lat):
+        # k = ω²R = 2.025 > g = 1: the root g₀ lies above k, near k + g cos λ, not near g (the
+        # series start g + kc²(…) falls below k here). Solved with mpmath from that side.
+        with mpmath.workdps(40):
+            lam, g, k = mpmath.radians(lat), mpmath.mpf(1), mpmath.mpf(4.5e-3) ** 2 * mpmath.mpf(1e5)
+            psi, g0 = mpmath.findroot(lambda p, u: [g * mpmath.cos(lam) - (u - k) * mpmath.cos(p),
+                                                     g * mpmath.sin(lam) - u * mpmath.sin(p)],
+                                      (lam, k + g * mpmath.cos(lam)))
+            g0, eps = float(g0), float(lam - psi)
+        for one in (sphere.site(lat, 1.0, 4.5e-3, 1e5), sphere.site(np.array([lat, 0.0]), 1.0, 4.5e-3, 1e5)):
+            got_g0, got_eps = (float(np.ravel(v)[0]) for v in (one.g0_m_s2, one.tilt_rad))
+            assert abs(got_g0 - g0) <= 4.5e-16 * g0 and abs(got_eps - eps) <= 3e-15 * abs(eps)
+
+
 class TestSphereLongArrays:
     """An array of times whose rotation angles ωt run past 1 rad (and Kepler's z = αχ² past 1)
     takes the closed forms for the large ones and the series for the others: each element is
