@@ -438,6 +438,7 @@ class TestSphereSiteRefusals:
             assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
             assert info.value.value == (3e-3, 5e5, 3.7, lat)
             assert info.value.accepted == "such that ω²R < g₀ = GM/R² (else nothing stays on the ground)"
+            assert info.value.index is None  # a single case has no index
 
     def test_in_an_array_of_sites_the_first_too_fast_one_is_named(self):
         # the pole (k = 4.5 > g₀ = 3.7) refused, the equator (g₀ = g + k) fine
