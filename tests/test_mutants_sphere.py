@@ -449,3 +449,22 @@ class TestSphereSiteRefusals:
     def test_a_planet_smaller_than_a_metre_is_a_planet(self):
         e = ref.earth(45.0, 9.8, 7e-5, 0.5)
         assert sphere.site(45.0, 9.8, 7e-5, 0.5).gm_m3_s2 == pytest.approx(e.gm, rel=1e-14)
+
+
+class TestSphereLongFlights:
+    """Fast shots flying for a quarter of an hour (7 km/s sideways, 1 km/s up): the landing to
+    5e-12 of the DOP853 flight — the height's second derivative ζ'' steers the search's steps
+    over such flights, and a wrong ζ'' leaves its trace in the eleventh digit."""
+
+    @pytest.mark.parametrize("start, velocity, lat", [
+        ((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), 90.0),
+        ((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), -40.0),
+        ((0.0, 0.0, 0.0), (5000.0, 3000.0, 2000.0), 20.0),
+    ])
+    def test_the_landing(self, start, velocity, lat):
+        flight = ref.fly(list(start), list(velocity), lat, 9.80665, 7.292115e-5)
+        for down in (sphere.landing(start, velocity, lat),
+                     sphere.landing(start, tuple(np.array([v, 0.5 * v]) for v in velocity), lat)):
+            t, r = float(np.ravel(down.time_s)[0]), np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert t == pytest.approx(flight.landing.time, rel=5e-12)
+            assert np.max(np.abs(r - flight.landing.position)) <= 5e-12 * np.linalg.norm(flight.landing.position)
