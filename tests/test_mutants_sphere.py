@@ -468,3 +468,15 @@ class TestSphereLongFlights:
             t, r = float(np.ravel(down.time_s)[0]), np.array([float(np.ravel(v)[0]) for v in down.position_m])
             assert t == pytest.approx(flight.landing.time, rel=5e-12)
             assert np.max(np.abs(r - flight.landing.position)) <= 5e-12 * np.linalg.norm(flight.landing.position)
+
+
+class TestSphereChunkedResults:
+    def test_a_chunked_array_gives_the_small_arrays_results_and_types(self):
+        z = np.linspace(1.0, 100.0, 40000)  # 2 × 16384 < 40000: solved in three chunks
+        big = sphere.landing((0.0, 0.0, z), (1.0, 0.0, 0.0), 45.0)
+        small = sphere.landing((0.0, 0.0, z[[0, 20000, 39999]]), (1.0, 0.0, 0.0), 45.0)
+        assert big.status.dtype == small.status.dtype and big.status.dtype.kind == "i"
+        assert np.all(big.status == sphere.LANDED)
+        assert np.array_equal(big.time_s[[0, 20000, 39999]], small.time_s)
+        for i in range(3):
+            assert np.array_equal(big.position_m[i][[0, 20000, 39999]], small.position_m[i])
