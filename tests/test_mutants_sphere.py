@@ -480,3 +480,23 @@ class TestSphereChunkedResults:
         assert np.array_equal(big.time_s[[0, 20000, 39999]], small.time_s)
         for i in range(3):
             assert np.array_equal(big.position_m[i][[0, 20000, 39999]], small.position_m[i])
+
+
+class TestSphereNearlyCircularShots:
+    """A horizontal shot a hair below the circular speed, from 10 m: its orbit's periapsis is
+    well inside the planet (e ≈ 1 − v²/g₀r), yet it drops its 10 m only slowly. It lands: the
+    shortcut that declares an orbit whose periapsis clears the ground "never lands" must not
+    fire (its periapsis h²/(GM(1 + e)) is within e² of the start's radius)."""
+
+    @pytest.mark.parametrize("speed", [7880.0, 7895.0, 7899.0])
+    def test_it_lands_when_the_flight_says_so(self, speed):
+        flight = ref.fly([0.0, 0.0, 10.0], [speed, 0.0, 0.0], 30.0, 9.80665, 0.0, t_max=2000.0)
+        for down in (sphere.landing((0.0, 0.0, 10.0), (speed, 0.0, 0.0), 30.0, 9.80665, 0.0),
+                     sphere.landing((0.0, 0.0, 10.0), (np.array([speed, 100.0]), 0.0, 0.0), 30.0, 9.80665, 0.0)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-12)
+
+    def test_a_shot_a_hair_above_it_never_lands(self):
+        # 7 920 m/s > √(g₀ r): the orbit's periapsis is the start itself, 10 m up.
+        down = sphere.landing((0.0, 0.0, 10.0), (7920.0, 0.0, 0.0), 30.0, 9.80665, 0.0)
+        assert down.status == sphere.NEVER and math.isnan(down.time_s)
