@@ -331,7 +331,10 @@ class TestFoucaultAgainstMpmath:
              (10.0, -30.0, 2.0, 3600.0, 9.81, 1e-3, 0.05),
              (5.0, 0.0, 0.5, 1000.0, 3.7, 2e-4, -0.01),
              (1.0, 90.0, 0.6, None, 9.8, -5e-4, 0.0),
-             (3.0, 10.0, 0.9, 0.0, 9.8, 3e-3, 0.2)]
+             (3.0, 10.0, 0.9, 0.0, 9.8, 3e-3, 0.2),
+             # a fast-turning planet over half a second: the mean rate is the turn / 0.5 s,
+             # not the rate at the start (they differ by κt²/3 ≈ 2e-6 here)
+             (3.0, 10.0, 0.9, 0.5, 9.8, 0.05, 0.2)]
     LOOSE = {"anisotropy_effect", "max_minor_axis_1pct_m", "max_minor_axis_10pct_m"}
 
     @pytest.mark.parametrize("case", CASES)
@@ -373,6 +376,85 @@ class TestFoucaultAgainstMpmath:
             assert max(changes) == pytest.approx(fraction, rel=2e-3) and min(changes) < fraction
         wide = foucault.foucault(10.0, 45.0, 5.0)  # the amplitude alone changes the rate by > 10 %
         assert wide.max_minor_axis_1pct_m == 0.0 and wide.max_minor_axis_10pct_m == 0.0
+
+
+
+class TestFoucaultTinySwings:
+    """Tiny amplitudes (x₀/L down to where m = sin²(θ₀/2) leaves the floats): the period's
+    change 2K/π − 1 ≈ m/4 keeps its digits, and nothing divides 0 by 0."""
+
+    @pytest.mark.parametrize("x0", [1e-15, 1e-9, 3e-7])
+    def test_the_period_effect_of_a_tiny_swing(self, x0):
+        # x₀/L = 1.5e-17: c₀ = sin(θ₀/2) is below the AGM's stop, but c₁ = c₀²/4a₁ is the
+        # whole of 1 − AGM. mpmath at 80 digits: 2K/π − 1 ≈ 1e-35 keeps 45 of them.
+        with mpmath.workdps(80):
+            m = mpmath.sin(mpmath.asin(mpmath.mpf(x0) / 67) / 2) ** 2
+            want = float(2 * mpmath.ellipk(m) / mpmath.pi - 1)
+        one = foucault.foucault(67.0, 48.85, x0)
+        assert one.period_effect == pytest.approx(want, rel=1e-13, abs=0)
+        both = foucault.foucault(67.0, 48.85, np.array([x0, 3.35]))
+        assert both.period_effect[0] == pytest.approx(want, rel=1e-13, abs=0)
+
+    @pytest.mark.parametrize("x0", [1e-150, 1e-160, 1e-170])
+    def test_a_swing_whose_m_underflows_has_the_small_swing_limits(self, x0):
+        # m ≈ (x₀/2L)² is subnormal or 0 here: Airy's factor F is its limit 3/8.
+        with np.errstate(divide="raise", invalid="raise"):  # underflow is expected
+            for r in (foucault.foucault(67.0, 48.85, x0), foucault.foucault(67.0, 48.85, np.array([x0, 3.35]))):
+                fields = {name: float(np.ravel(value)[0]) for name, value in r._asdict().items()}
+                assert not any(math.isnan(v) for v in fields.values())
+                wz = fields["precession_rate_deg_h"]
+                assert fields["precession_rate_rest_deg_h"] == wz
+                assert fields["precession_rate_total_deg_h"] == pytest.approx(wz, rel=1e-15)
+                # 1 − P ≈ (3/2) m and 2K/π − 1 ≈ m/4, m ≈ (x₀/2L)²: subnormal or 0.
+                m = (x0 / 134.0) ** 2
+                assert -1.51 * m - 1e-320 <= fields["amplitude_effect"] <= 0.0
+                assert 0.0 <= fields["period_effect"] <= 0.26 * m + 1e-320
+                # Airy: −F h/L² with h ≈ ω_z x₀² + (2/3) ω_h x₀³/L, F = 3/8.
+                assert abs(fields["airy_rate_deg_h"]) <= 0.375 * abs(wz) * (x0 / 67.0) ** 2 * 1.01 + 1e-300
+
+
+
+class TestFoucaultLimitsAndErrors:
+    def test_x_minus_sin_keeps_its_digits_on_both_sides_of_the_switch(self):
+        # θ₀ − sin θ₀ cos θ₀ = ½(2θ₀ − sin 2θ₀): by its series below 2θ₀ = 0.5, directly above.
+        theta = np.concatenate([np.linspace(0.02, 0.2499999, 120), np.linspace(0.25, 0.8, 60)])
+        ratios = np.sin(theta)
+        got = foucault.amplitude_functions(np, ratios)[5]
+        with mpmath.workdps(50):
+            for r, value in zip(ratios, got):
+                th = mpmath.asin(mpmath.mpf(float(r)))
+                want = th - mpmath.sin(th) * mpmath.cos(th)
+                assert abs((value - want) / want) <= 3e-15, r
+
+    def test_a_planet_turning_at_one_radian_per_second_has_its_sidereal_day(self):
+        r = foucault.foucault(1.0, 30.0, 0.1, None, 9.8, 1.0)
+        assert r.duration_s == 2 * math.pi
+        assert r.plane_rotation_deg == pytest.approx(360.0 * 0.5, rel=1e-15)
+
+    NOMINAL = dict(length_m=5.0, lat_deg=45.0, amplitude_m=1.0, duration_s=100.0, g_m_s2=9.8,
+                   omega_rad_s=7e-5, minor_m=0.0)
+
+    @pytest.mark.parametrize("change, name, value, accepted", [
+        (dict(duration_s=None, omega_rad_s=0.0), "duration_s", 0.0, "given when omega_rad_s is 0"),
+        (dict(length_m=0.0), "length_m", 0.0, ""),
+        (dict(amplitude_m=-1.0), "amplitude_m", -1.0, ""),
+        (dict(amplitude_m=5.0), "amplitude_m", 5.0, "less than the length (x₀ < L)"),
+        (dict(duration_s=-1.0), "duration_s", -1.0, "a finite number >= 0"),
+        (dict(duration_s=math.inf), "duration_s", math.inf, ""),
+        (dict(g_m_s2=0.0), "g_m_s2", 0.0, ""),
+        (dict(omega_rad_s=math.nan), "omega_rad_s", math.nan, ""),
+        (dict(minor_m=math.inf), "minor_m", math.inf, ""),
+    ])
+    def test_each_refusal_names_its_option_and_value(self, change, name, value, accepted):
+        args = {**self.NOMINAL, **change}
+        error = refused(lambda: foucault.foucault(**args), name, value, accepted)
+        assert error.accepted
+
+    def test_a_push_wider_than_the_swing_names_both(self):
+        with pytest.raises(InvalidInput) as caught:
+            foucault.foucault(**{**self.NOMINAL, "minor_m": -1.5})
+        assert caught.value.parameters == ("minor_m", "amplitude_m") and caught.value.value == (-1.5, 1.0)
+        assert caught.value.accepted == "a minor half-axis: |minor_m| at most amplitude_m"
 
 
 # ── platform: limits, error fields, accuracy ────────────────────────────────
@@ -463,7 +545,7 @@ class TestStationFields:
         assert result.landing_angle_deg == pytest.approx(math.degrees(math.atan2(y, x)), rel=1e-8)
         ground = math.atan2(y, x) + omega * t  # the landing point seen from the ground
         assert result.ground_angle_deg == pytest.approx(math.degrees(ground), rel=1e-9)
-        assert result.ground_angle_deg == pytest.approx(math.degrees(math.acos(r / radius)), rel=1e-13)
+        assert result.ground_angle_deg == pytest.approx(math.degrees(math.acos(r / radius)), rel=1e-13, abs=0)
         assert result.omega_rad_s == omega and result.perturbation == height / radius
         assert platform.station(radius, -omega, height).omega_rad_s == -omega
 

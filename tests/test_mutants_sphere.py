@@ -6,6 +6,7 @@ or closed forms."""
 
 import math
 
+import mpmath
 import numpy as np
 import pytest
 
@@ -197,3 +198,305 @@ class TestSphereStartErrorsScalar:
         assert top.status == sphere.FOUND
         assert top.time_s == pytest.approx(ref.fly([0.0, 0.0, 10.0], [0.0, 0.0, 0.25], 45.0, 9.80665,
                                                    7.292115e-5).apex.time, rel=1e-10)
+
+
+# ── the apex search's bound on |ä| over a step (_Problem.jerk_rate_bound) ────────────────
+
+
+def exact_jerk_rate(e, r, v):
+    """ä (m/s⁴) in the rotating local frame at (r, v), from the equation of motion
+    a = −∇Φ − 2ω⃗ × v (Φ: point-mass gravity and the centrifugal potential, the reference
+    Earth ``e``): ȧ = −H v − 2ω⃗ × a and ä = −D³Φ[v, v] − H a − 2ω⃗ × ȧ (H = Hess Φ; the
+    centrifugal potential is quadratic, so D³Φ is gravity's alone)."""
+    w = e.omega * e.n_hat
+    d = e.r_c + r
+    dn = np.linalg.norm(d)
+    gm = e.gm
+    hess = gm * (np.eye(3) / dn**3 - 3.0 * np.outer(d, d) / dn**5) - e.omega**2 * (np.eye(3) - np.outer(e.n_hat, e.n_hat))
+    a = ref.gravity_difference(e, r) - np.cross(w, np.cross(w, r)) - 2.0 * np.cross(w, v) - np.array([0.0, 0.0, e.g])
+    dv = d @ v
+    third = gm * (-3.0 * dv * v / dn**5 - 3.0 * (dv * v + (v @ v) * d) / dn**5 + 15.0 * dv * dv * d / dn**7)
+    adot = -hess @ v - 2.0 * np.cross(w, a)
+    return -third - hess @ a - 2.0 * np.cross(w, adot)
+
+
+class TestSphereApexJerkBound:
+    """The apex search steps v_z with a rigorous bound B ≥ |ä| over each step: B must hold
+    (the search's guarantee) and, where the rotation is slow, be close to |ä| (a loose B
+    only makes more, shorter steps). |ä| comes from the equation of motion along DOP853
+    flights of tests/reference_sphere.py."""
+
+    def steps_of_the_search(self, monkeypatch, start, velocity, lat, g, w, radius):
+        calls = []
+        original = sphere._Problem.jerk_rate_bound
+
+        def recording(self, st, tau):
+            bound = original(self, st, tau)
+            calls.append((float(st.t), float(tau), float(bound)))
+            return bound
+
+        monkeypatch.setattr(sphere._Problem, "jerk_rate_bound", recording)
+        top = sphere.apex(start, velocity, lat, g, w, radius)
+        monkeypatch.undo()
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        assert top.time_s == pytest.approx(flight.apex.time, rel=1e-12)
+        assert calls
+        ratios = []
+        for t, tau, bound in calls:
+            worst = 0.0
+            for s in np.linspace(t, min(t + tau, flight.landing.time), 41):
+                v = flight.v0 - np.array([0.0, 0.0, g * s]) + flight.solution.sol(s)[3:]
+                worst = max(worst, np.linalg.norm(exact_jerk_rate(flight.earth, flight.position(s), v)))
+            ratios.append(bound / worst)
+        return ratios
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", [
+        ((0.0, 0.0, 10.0), (20.0, 0.0, 30.0), 30.0, 1.0, 3e-3, 5e5),  # a fast-spinning small planet, k/g₀ ≈ 0.8
+        ((0.0, 0.0, 10.0), (0.0, 0.0, 5.0), 90.0, 3.7, 3e-3, 1e5),  # the same at its pole
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 3000.0), 45.0, 9.80665, 0.0, 6.371e6),  # a fast shot, no rotation
+    ])
+    def test_the_bound_holds_over_every_step(self, monkeypatch, start, velocity, lat, g, w, radius):
+        ratios = self.steps_of_the_search(monkeypatch, start, velocity, lat, g, w, radius)
+        assert min(ratios) >= 1.0
+
+    @pytest.mark.parametrize("start, velocity, lat", [
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 50.0), 45.0),
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 50.0), 0.0),
+        ((0.0, 0.0, 20.0), (30.0, -40.0, 50.0), -60.0),
+    ])
+    def test_on_the_earth_the_bound_is_close(self, monkeypatch, start, velocity, lat):
+        # |ä| ≈ 2g²/R there, and B's leading term is h·A ≈ (2g/R)·g: within a few per cent.
+        ratios = self.steps_of_the_search(monkeypatch, start, velocity, lat, 9.80665, 7.292115e-5, 6.371e6)
+        assert 1.0 <= min(ratios) and max(ratios) <= 1.05
+
+    @pytest.mark.parametrize("speed, g, radius", [(10000.0, 9.80665, 6.371e6), (3000.0, 9.80665, 6.371e6),
+                                                  (4.0, 0.01, 1000.0)])
+    def test_the_bound_is_sharp_for_a_radial_start_without_rotation(self, speed, g, radius):
+        # Radial motion r(t) in 1/r gravity: r̈ = −GM/r², so d⁴r/dt⁴ = 2(GM)²/r⁵ + 6GM ṙ²/r⁴ —
+        # exactly the bound at the start over a step of zero (ω = 0, on the ground).
+        problem = sphere._Inputs((0.0, 0.0, 0.0), (0.0, 0.0, speed), 45.0, g, 0.0, radius).problem()
+        bound = problem.jerk_rate_bound(problem.start("apex"), 0.0)
+        gm = g * radius * radius
+        assert bound == pytest.approx(2.0 * gm * gm / radius**5 + 6.0 * gm * speed * speed / radius**4, rel=1e-11)
+
+
+class TestSphereFinalStep:
+    """_Problem.final: the time and position exactly τ after a state (the apex search's
+    finishing step when it is too long for a quadratic extrapolation): the time to
+    rounding, the position against DOP853."""
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", [
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 50.0), 45.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 3000.0), -45.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.0), (0.0, 7000.0, 1000.0), -30.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.5), (0.02, 0.0, 0.05), 30.0, 0.01, 0.0, 1000.0),  # √g₀ = 0.1: χ grows slower than t
+        ((0.0, 0.0, 10.0), (20.0, 0.0, 30.0), 30.0, 1.0, 3e-3, 5e5),
+    ])
+    def test_time_and_position_tau_later(self, start, velocity, lat, g, w, radius):
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        problem = sphere._Inputs(start, velocity, lat, g, w, radius).problem()
+        for fraction in (0.3, 0.8):
+            t = fraction * flight.landing.time
+            st = problem.state(problem.chi_at(t), need=("height",))
+            for step in (1e-5, 1e-3, 1e-2):
+                tau = step * t
+                t_end, r_end = problem.final(st, tau)
+                assert abs(t_end - (t + tau)) <= 4 * np.finfo(float).eps * (t + tau)
+                want = flight.position(t + tau)
+                assert np.max(np.abs(np.array(r_end) - want)) <= 1e-12 * np.linalg.norm(want)
+
+
+class TestSphereSitePrecision:
+    """site() to the last bits of the mpmath Earth of tests/reference_sphere.py, on both sides
+    of k/g = 10⁻² (two Newton steps from the series below, a safeguarded iteration above),
+    for the Earth and for fast-spinning planets (k/g = 0.24 and 0.9)."""
+
+    CASES = ([(lat, 9.80665, 7.292115e-5, 6.371e6) for lat in (10.0, 45.0, -60.0, 89.0, 0.0)]
+             + [(lat, 3.7, 3e-3, 1e5) for lat in (30.0, -70.0, 5.0)]
+             + [(lat, 9.0, math.sqrt(kg * 9.0 / 1e6), 1e6) for kg in (0.0099, 0.0101) for lat in (20.0, -50.0)]
+             + [(lat, 1.0, 3e-3, 1e5) for lat in (1.0, 40.0, -80.0)]
+             # a small body (g = 0.01 m/s²) spinning fast, k/g = 0.5 and 0.05: k·g is tiny there
+             + [(lat, 0.01, math.sqrt(k / 1000.0), 1000.0) for k in (0.005, 0.0005) for lat in (30.0, -60.0, 80.0)])
+
+    @pytest.mark.parametrize("lat, g, w, radius", CASES)
+    def test_g0_and_the_tilt(self, lat, g, w, radius):
+        e = ref.earth(lat, g, w, radius)
+        g0 = e.gm / radius**2
+        for one in (sphere.site(lat, g, w, radius), sphere.site(np.array([lat, 45.0]), g, w, radius)):
+            got_g0, got_eps = (float(np.ravel(v)[0]) for v in (one.g0_m_s2, one.tilt_rad))
+            assert abs(got_g0 - g0) <= 4.5e-16 * g0
+            assert abs(got_eps - e.eps) <= 1e-15 * abs(e.eps) + 1e-18
+
+
+    @pytest.mark.parametrize("lat", [80.0, 70.0, -60.0])
+    def test_a_site_where_the_spin_outweighs_gravity(self, lat):
+        # k = ω²R = 2.025 > g = 1: the root g₀ lies above k, near k + g cos λ, not near g (the
+        # series start g + kc²(…) falls below k here). Solved with mpmath from that side.
+        with mpmath.workdps(40):
+            lam, g, k = mpmath.radians(lat), mpmath.mpf(1), mpmath.mpf(4.5e-3) ** 2 * mpmath.mpf(1e5)
+            psi, g0 = mpmath.findroot(lambda p, u: [g * mpmath.cos(lam) - (u - k) * mpmath.cos(p),
+                                                     g * mpmath.sin(lam) - u * mpmath.sin(p)],
+                                      (lam, k + g * mpmath.cos(lam)))
+            g0, eps = float(g0), float(lam - psi)
+        for one in (sphere.site(lat, 1.0, 4.5e-3, 1e5), sphere.site(np.array([lat, 0.0]), 1.0, 4.5e-3, 1e5)):
+            got_g0, got_eps = (float(np.ravel(v)[0]) for v in (one.g0_m_s2, one.tilt_rad))
+            assert abs(got_g0 - g0) <= 4.5e-16 * g0 and abs(got_eps - eps) <= 3e-15 * abs(eps)
+
+
+class TestSphereLongArrays:
+    """An array of times whose rotation angles ωt run past 1 rad (and Kepler's z = αχ² past 1)
+    takes the closed forms for the large ones and the series for the others: each element is
+    the scalar call's value and the DOP853 flight's."""
+
+    def test_times_on_both_sides_of_one_radian(self):
+        r0, v0, lat, g, w, radius = (0.0, 0.0, 5.0), (20.0, -10.0, 200.0), 30.0, 1.0, 3e-3, 1e5
+        flight = ref.fly(list(r0), list(v0), lat, g, w, radius=radius)
+        times = np.array([0.02, 3.0, 60.0, 200.0, 320.0, 340.0, 0.999 * flight.landing.time])
+        assert w * times[0] < 1e-4 and w * times[-1] > 1.3
+        r, v = sphere.state_at(times, r0, v0, lat, g, w, radius)
+        for i, t in enumerate(times):
+            want = flight.position(t)
+            one_r, one_v = sphere.state_at(float(t), r0, v0, lat, g, w, radius)
+            got = np.array([r[j][i] for j in range(3)])
+            assert np.all(np.abs(got - np.array(one_r)) <= 1e-14 * np.abs(want))
+            assert np.all(np.abs(np.array([v[j][i] for j in range(3)]) - np.array(one_v)) <= 1e-14 * np.linalg.norm(one_v))
+            assert np.all(np.abs(got - want) <= 1e-11 * np.abs(want))
+
+
+class TestSphereSeriesToRounding:
+    """The rotation's θ-functions and Stumpff's C, S and H = ½ − C: series below 1 (as many
+    terms as rounding needs), closed forms above, against mpmath at 50 digits, on the float
+    path and inside an array (where the series branch is chosen element by element)."""
+
+    @staticmethod
+    def rotation_exact(theta):
+        t = mpmath.mpf(theta)
+        s, c = mpmath.sin(t), mpmath.cos(t)
+        return [s, 1 - c, t - s, s - t * c, t * t / 2 + 1 - c - t * s]
+
+    @staticmethod
+    def stumpff_exact(z):
+        z = mpmath.mpf(z)
+        if z > 0:
+            x = mpmath.sqrt(z)
+            c, s = (1 - mpmath.cos(x)) / z, (x - mpmath.sin(x)) / x**3
+        else:
+            x = mpmath.sqrt(-z)
+            c, s = (mpmath.cosh(x) - 1) / -z, (mpmath.sinh(x) - x) / x**3
+        return [c, s, mpmath.mpf(1) / 2 - c]
+
+    def test_rotation_functions(self):
+        from rotframe.core._backend import ScalarMath
+
+        tolerance = {"sin": 4e-16, "omc": 4e-16, "tms": 6e-16, "a2": 6e-16, "b2": 1.2e-15}
+        with mpmath.workdps(50):
+            for theta in [*np.geomspace(1e-8, 0.999, 80), -0.3, -1e-3, 1.0, 1.5, 3.0, 10.0]:
+                want = self.rotation_exact(theta)
+                for xp, value in ((ScalarMath, float(theta)), (np, np.array([theta, 1e-6])), (np, np.array([theta, 2.0]))):
+                    rotation = sphere._Rotation(xp, value)
+                    for name, exact in zip(("sin", "omc", "tms", "a2", "b2"), want):
+                        got = float(np.ravel(getattr(rotation, name))[0])
+                        assert abs((got - exact) / exact) <= tolerance[name], (name, theta)
+
+    def test_stumpff_functions(self):
+        from rotframe.core._backend import ScalarMath
+
+        zs = [*np.geomspace(1e-10, 0.999, 50), *(-np.geomspace(1e-10, 0.999, 50)), 1.0, 2.0, 30.0, -2.0, -30.0]
+        with mpmath.workdps(50):
+            for z in zs:
+                want = self.stumpff_exact(z)
+                for xp, value in ((ScalarMath, float(z)), (np, np.array([z, 1e-6])), (np, np.array([z, 3.0]))):
+                    got = sphere._stumpff(xp, value)
+                    for i, exact in enumerate(want):
+                        assert abs((float(np.ravel(got[i])[0]) - exact) / exact) <= 2.5e-15, (i, z)
+
+
+class TestSphereSiteRefusals:
+    @pytest.mark.parametrize("args, name, value, accepted", [
+        ((45.0, 0.0), "g_m_s2", 0.0, "a finite number > 0"),
+        ((45.0, -9.8), "g_m_s2", -9.8, "a finite number > 0"),
+        ((45.0, math.inf), "g_m_s2", math.inf, "finite"),
+        ((45.0, 9.8, math.nan), "omega_rad_s", math.nan, "finite"),
+        ((45.0, 9.8, 7e-5, 0.0), "radius_m", 0.0, "a finite number > 0"),
+        ((45.0, 9.8, 7e-5, math.inf), "radius_m", math.inf, "finite"),
+    ])
+    def test_each_refusal_names_its_option_and_value(self, args, name, value, accepted):
+        for call in (lambda: sphere.site(*args), lambda: sphere.landing((0.0, 0.0, 1.0), (0.0, 0.0, 0.0), *args)):
+            with pytest.raises(InvalidInput) as info:
+                call()
+            error = info.value
+            assert error.parameter == name and accepted in error.accepted
+            assert (math.isnan(error.value) if math.isnan(value) else error.value == value)
+
+    @pytest.mark.parametrize("lat", [90.0, -90.0])
+    def test_at_the_pole_a_rotation_past_break_up_is_refused(self, lat):
+        # ω²R = 4.5 > g = g₀ = 3.7 at the pole itself (float path: g₀ = g there, no solve).
+        for call in (lambda: sphere.site(lat, 3.7, 3e-3, 5e5),
+                     lambda: sphere.landing((0.0, 0.0, 10.0), (0.0, 0.0, 0.0), lat, 3.7, 3e-3, 5e5)):
+            with pytest.raises(InvalidInput) as info:
+                call()
+            assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
+            assert info.value.value == (3e-3, 5e5, 3.7, lat)
+            assert info.value.accepted == "such that ω²R < g₀ = GM/R² (else nothing stays on the ground)"
+            assert info.value.index is None  # a single case has no index
+
+    def test_in_an_array_of_sites_the_first_too_fast_one_is_named(self):
+        # the pole (k = 4.5 > g₀ = 3.7) refused, the equator (g₀ = g + k) fine
+        with pytest.raises(InvalidInput) as info:
+            sphere.site(np.array([0.0, 90.0, 90.0]), 3.7, 3e-3, 5e5)
+        assert info.value.index == (1,) and info.value.value == (3e-3, 5e5, 3.7, 90.0)
+
+    def test_a_planet_smaller_than_a_metre_is_a_planet(self):
+        e = ref.earth(45.0, 9.8, 7e-5, 0.5)
+        assert sphere.site(45.0, 9.8, 7e-5, 0.5).gm_m3_s2 == pytest.approx(e.gm, rel=1e-14)
+
+
+class TestSphereLongFlights:
+    """Fast shots flying for a quarter of an hour (7 km/s sideways, 1 km/s up): the landing to
+    5e-12 of the DOP853 flight — the height's second derivative ζ'' steers the search's steps
+    over such flights, and a wrong ζ'' leaves its trace in the eleventh digit."""
+
+    @pytest.mark.parametrize("start, velocity, lat", [
+        ((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), 90.0),
+        ((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), -40.0),
+        ((0.0, 0.0, 0.0), (5000.0, 3000.0, 2000.0), 20.0),
+    ])
+    def test_the_landing(self, start, velocity, lat):
+        flight = ref.fly(list(start), list(velocity), lat, 9.80665, 7.292115e-5)
+        for down in (sphere.landing(start, velocity, lat),
+                     sphere.landing(start, tuple(np.array([v, 0.5 * v]) for v in velocity), lat)):
+            t, r = float(np.ravel(down.time_s)[0]), np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert t == pytest.approx(flight.landing.time, rel=5e-12)
+            assert np.max(np.abs(r - flight.landing.position)) <= 5e-12 * np.linalg.norm(flight.landing.position)
+
+
+class TestSphereChunkedResults:
+    def test_a_chunked_array_gives_the_small_arrays_results_and_types(self):
+        z = np.linspace(1.0, 100.0, 40000)  # 2 × 16384 < 40000: solved in three chunks
+        big = sphere.landing((0.0, 0.0, z), (1.0, 0.0, 0.0), 45.0)
+        small = sphere.landing((0.0, 0.0, z[[0, 20000, 39999]]), (1.0, 0.0, 0.0), 45.0)
+        assert big.status.dtype == small.status.dtype and big.status.dtype.kind == "i"
+        assert np.all(big.status == sphere.LANDED)
+        assert np.array_equal(big.time_s[[0, 20000, 39999]], small.time_s)
+        for i in range(3):
+            assert np.array_equal(big.position_m[i][[0, 20000, 39999]], small.position_m[i])
+
+
+class TestSphereNearlyCircularShots:
+    """A horizontal shot a hair below the circular speed, from 10 m: its orbit's periapsis is
+    well inside the planet (e ≈ 1 − v²/g₀r), yet it drops its 10 m only slowly. It lands: the
+    shortcut that declares an orbit whose periapsis clears the ground "never lands" must not
+    fire (its periapsis h²/(GM(1 + e)) is within e² of the start's radius)."""
+
+    @pytest.mark.parametrize("speed", [7880.0, 7895.0, 7899.0])
+    def test_it_lands_when_the_flight_says_so(self, speed):
+        flight = ref.fly([0.0, 0.0, 10.0], [speed, 0.0, 0.0], 30.0, 9.80665, 0.0, t_max=2000.0)
+        for down in (sphere.landing((0.0, 0.0, 10.0), (speed, 0.0, 0.0), 30.0, 9.80665, 0.0),
+                     sphere.landing((0.0, 0.0, 10.0), (np.array([speed, 100.0]), 0.0, 0.0), 30.0, 9.80665, 0.0)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-12)
+
+    def test_a_shot_a_hair_above_it_never_lands(self):
+        # 7 920 m/s > √(g₀ r): the orbit's periapsis is the start itself, 10 m up.
+        down = sphere.landing((0.0, 0.0, 10.0), (7920.0, 0.0, 0.0), 30.0, 9.80665, 0.0)
+        assert down.status == sphere.NEVER and math.isnan(down.time_s)
