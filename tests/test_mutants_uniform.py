@@ -458,6 +458,17 @@ class TestLaunch:
         assert launch._sum_or_zero(np, 1.0 + 8 * EPS, -(1.0 - 8 * EPS)) == 0.0
         assert launch._sum_or_zero(np, 1.0, -(1.0 - 17 * EPS)) == pytest.approx(17 * EPS, rel=1e-15)
 
+    def test_a_sum_just_above_the_rounding_bound_is_kept_exactly(self):
+        # pytest.approx's default abs=1e-12 would accept 0.0 for these tiny sums: compare exactly.
+        # 1 − (1 − kε) is exactly kε (Sterbenz); the terms' size is 2 − kε, the bound 8ε of it ≈ 16ε.
+        for k in (17, 18):
+            assert launch._sum_or_zero(np, 1.0, -(1.0 - k * EPS)) == k * EPS
+            kept = launch._sum_or_zero(np, np.array([1.0, 1.0]), np.array([-(1.0 - k * EPS), -1.0]))
+            assert kept[0] == k * EPS and kept[1] == 0.0
+        assert launch._sum_or_zero(np, 1.0, -(1.0 - 15 * EPS)) == 0.0  # 15ε < 8ε · (2 − 15ε)
+        small = -0.75 + 1e-12  # a sum far above rounding is the plain sum, not scaled
+        assert launch._sum_or_zero(np, 0.5, 0.25, small) == 0.75 + small
+
     def test_arrays_equal_scalar_calls(self):
         speed, angle, lat, azimuth = (np.array(v) for v in zip(*LAUNCHES))
         arrays = launch.launch(speed, angle, lat, azimuth, 9.79, 2e-4, 3e6)
