@@ -13,6 +13,7 @@ import mpmath
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
 import reference
 import reference_sphere as ref_sphere
@@ -364,6 +365,40 @@ class TestApex:
             assert one.time_s == pytest.approx(t_top, rel=1e-11)
             for i in range(3):
                 assert top.position_m[i][k] == pytest.approx(r_top[i], rel=1e-9)
+
+    # Near the equator an eastward throw at 2ωv_e close to g is lifted by the vertical Coriolis
+    # force (Eötvös): its top comes at 3.5 and at 20 times the flat-Earth time v_z/g, while z stays
+    # concave throughout (2ω|v| < g). The bracket must be grown past the top before Newton is
+    # trusted with it; a top beyond the last doubling (20 > 17) goes to the safe steps.
+    LIFTED = [((0.0, 0.0, 0.0), (0.0, 70.0, 1.0), 0.0, 9.8, 0.05),
+              ((0.0, 0.0, 0.0), (0.0, 93.1, 0.1), 0.0, 9.8, 0.05)]
+
+    @staticmethod
+    def late_top(r0, v0, lat, g, w):
+        # tests/reference.py's apex integrates 3 flat flight times only: these need ~40
+        ref = reference.integrate(list(r0), list(v0), lat, g, w, t_end=100 * v0[2] / g)
+        t_top = brentq(lambda t: v0[2] - g * t + ref.solution.sol(t)[5], 0.0, ref.time, xtol=1e-300,
+                       rtol=4 * EPS, maxiter=500)
+        flat = np.array(r0) + np.array(v0) * t_top - 0.5 * g * np.array([0.0, 0.0, 1.0]) * t_top**2
+        return t_top, flat + ref.solution.sol(t_top)[:3]
+
+    @pytest.mark.parametrize("case", LIFTED)
+    def test_a_top_long_after_the_flat_earth_one(self, case):
+        t_top, r_top = self.late_top(*case)
+        assert t_top > 3 * case[1][2] / case[3]
+        top = uniform.apex(*case)
+        assert top.status == uniform.FOUND and top.time_s == pytest.approx(t_top, rel=1e-12)
+        assert close(top.position_m, r_top, 1e-9, 1e-12)
+        # in arrays: alone, and beside an ordinary throw
+        both = [case, (R0, V0, LAT, G, OMEGA)]
+        r0 = tuple(np.array([c[0][i] for c in both]) for i in range(3))
+        v0 = tuple(np.array([c[1][i] for c in both]) for i in range(3))
+        lat, g, w = (np.array([c[k] for c in both]) for k in (2, 3, 4))
+        tops = uniform.apex(r0, v0, lat, g, w)
+        assert list(tops.status) == [0, 0]
+        assert tops.time_s[0] == pytest.approx(t_top, rel=1e-12)
+        assert tops.time_s[1] == pytest.approx(ref_apex(*both[1])[0], rel=1e-11)
+        assert close([x[0] for x in tops.position_m], r_top, 1e-9, 1e-12)
 
     def test_an_apex_needs_an_upward_start(self):
         for vz in (0.0, -1.0):
