@@ -8,6 +8,7 @@ on), mpmath for the rotation integrals, published closed forms (mex61-mex66)."""
 
 import functools
 import math
+import warnings
 
 import mpmath
 import numpy as np
@@ -115,6 +116,20 @@ class TestRotationIntegrals:
         a, b = uniform.rotation_integrals(np, small, None)  # forced through the closed forms' branch
         for k, t in enumerate(small):
             assert (a[k], b[k]) == pytest.approx(mp_integrals(t), rel=8 * EPS, abs=1e-300)
+
+    def test_no_warning_from_the_branch_not_taken(self):
+        # θ = 0 beside θ ≥ 1: the closed forms' 0/0 at θ = 0 must not even be computed (a user
+        # of the API would see a RuntimeWarning for a value that is fine)
+        theta = np.array([0.0, -0.0, 0.5, 1.0, 3.0])
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            a, b = uniform.rotation_integrals(np, theta)
+            landing = uniform.landing(R0, V0, LAT, G, np.array([0.0, 0.5]))  # θ = 0 and θ ≈ 3
+        assert a[0] == 0.0 and b[0] == 0.0 and a[1] == 0.0 and b[1] == 0.0
+        for k in (2, 3, 4):
+            assert (a[k], b[k]) == pytest.approx(mp_integrals(theta[k]), rel=8 * EPS)
+        assert list(landing.status) == [0, 0]
+        assert landing.time_s[0] == pytest.approx(ref_landing(R0, V0, LAT, G, 0.0).time, rel=1e-14)
 
     @pytest.mark.parametrize("largest", [0.0, 1e-8, 1e-3, 0.01, 0.1, 0.15, 0.31, 0.5, 0.99])
     def test_series_length_is_enough_and_shortest(self, largest):
