@@ -373,6 +373,7 @@ class TestApex:
         lat, g, w = (np.array([c[k] for c in cases]) for k in (2, 3, 4))
         top = uniform.apex(r0, v0, lat, g, w)
         assert list(top.status) == [0] * len(cases)
+        assert top.status.dtype == np.int8 and top.status.shape == (len(cases),)  # as landing's
         for k, case in enumerate(cases):
             t_top, r_top = ref_apex(*case)
             one = uniform.apex(*case)
@@ -410,7 +411,7 @@ class TestApex:
         v0 = tuple(np.array([c[1][i] for c in both]) for i in range(3))
         lat, g, w = (np.array([c[k] for c in both]) for k in (2, 3, 4))
         tops = uniform.apex(r0, v0, lat, g, w)
-        assert list(tops.status) == [0, 0]
+        assert list(tops.status) == [0, 0] and tops.status.dtype == np.int8
         assert tops.time_s[0] == pytest.approx(t_top, rel=1e-12)
         assert tops.time_s[1] == pytest.approx(ref_apex(*both[1])[0], rel=1e-11)
         assert close([x[0] for x in tops.position_m], r_top, 1e-9, 1e-12)
