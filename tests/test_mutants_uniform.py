@@ -416,6 +416,47 @@ class TestApex:
         assert tops.time_s[1] == pytest.approx(ref_apex(*both[1])[0], rel=1e-11)
         assert close([x[0] for x in tops.position_m], r_top, 1e-9, 1e-12)
 
+    @staticmethod
+    def first_top(r0, v0, lat, g, w):
+        """The first v_z = 0 going down, by a DOP853 event on the full equation of motion."""
+        wv = reference.omega_vector(lat, w)
+
+        def rhs(t, y):
+            r, v = y[:3], y[3:]
+            return np.concatenate([v, -g * np.array([0.0, 0.0, 1.0]) - 2 * np.cross(wv, v)
+                                   - np.cross(wv, np.cross(wv, r))])
+
+        def top(t, y):
+            return y[5]
+
+        top.terminal, top.direction = True, -1
+        sol = solve_ivp(rhs, (0.0, 100.0), np.array(r0 + v0, float), method="DOP853", rtol=1e-13, atol=1e-12,
+                        events=top)
+        return sol.t_events[0][0], sol.y_events[0][0][:3]
+
+    def test_a_fast_reversed_rotation_beside_a_slow_one(self):
+        # At the equator with ω = −0.7 rad/s (g = 3.8) the Coriolis force bends a throw into an
+        # inertial loop: z is not concave and v_z has more zeros than one; the first top is at
+        # 1.18 s (another comes at 9.0 s). In an array beside a slow case the shortcut bound over
+        # all cases (the largest |ω|, |r|, |v|) must not let the fast one be certified.
+        cases = [((0.0, 0.0, 0.0), (60.0, 0.0, 40.0), 0.0, 3.8, -0.7),
+                 ((0.0, 0.0, 0.0), (60.0, 0.0, 40.0), 0.0, 3.8, 1e-3)]
+        r0 = tuple(np.array([c[0][i] for c in cases]) for i in range(3))
+        v0 = tuple(np.array([c[1][i] for c in cases]) for i in range(3))
+        lat, g, w = (np.array([c[k] for c in cases]) for k in (2, 3, 4))
+        tops = uniform.apex(r0, v0, lat, g, w)
+        assert list(tops.status) == [0, 0]
+        for k, case in enumerate(cases):
+            t_ref, r_ref = self.first_top(*case)
+            one = uniform.apex(*case)
+            assert one.status == uniform.FOUND and one.time_s == pytest.approx(t_ref, rel=1e-10)
+            assert tops.time_s[k] == pytest.approx(t_ref, rel=1e-10)
+            assert close([x[k] for x in tops.position_m], r_ref, 1e-9, 1e-9)
+        assert tops.time_s[0] < 0.2 * tops.time_s[1]
+        alone = uniform.apex(*(tuple(np.array([x]) for x in v) for v in cases[0][:2]), np.array([0.0]), 3.8,
+                             np.array([-0.7]))
+        assert alone.time_s[0] == pytest.approx(tops.time_s[0], rel=1e-13)
+
     def test_an_apex_needs_an_upward_start(self):
         for vz in (0.0, -1.0):
             with pytest.raises(InvalidInput) as info:
