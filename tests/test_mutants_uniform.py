@@ -293,6 +293,26 @@ class TestLanding:
         one = uniform.landing((0.0, 0.0, float(heights[-1])), (0.0, 0.0, 0.0), 40.0, 9.8, OMEGA)
         assert result.position_m[1][-1] == pytest.approx(one.position_m[1], rel=1e-13)
 
+    def test_large_broadcast_grids_are_solved_in_chunks_alike(self):
+        # heights down a column, latitudes along a row: 210 × 180 cases (more than two chunks),
+        # none given whole; the far start (1e7 m south) in one row sends those to the safe steps
+        heights = np.linspace(1.0, 400.0, 210)[:, None]
+        lats = np.linspace(-89.0, 89.0, 180)[None, :]
+        x0 = np.zeros((210, 1))
+        x0[5, 0] = 1e7
+        result = uniform.landing((x0, 0.0, heights), (0.0, 2.0, 0.0), lats, 9.8, 1e-3)
+        assert result.status.shape == (210, 180) and result.status.dtype == np.int8 and not result.status.any()
+        for vector in (result.position_m, result.displacement_m):
+            assert [np.shape(x) for x in vector] == [(210, 180)] * 3 and not vector[2].any()
+        for i, j in ((0, 0), (5, 3), (5, 179), (100, 91), (209, 179), (182, 0)):
+            one = uniform.landing((float(x0[i, 0]), 0.0, float(heights[i, 0])), (0.0, 2.0, 0.0), float(lats[0, j]),
+                                  9.8, 1e-3)
+            assert result.time_s[i, j] == pytest.approx(one.time_s, rel=1e-13)
+            assert result.flat_time_s[i, j] == pytest.approx(one.flat_time_s, rel=1e-15)
+            for k in range(2):
+                assert result.position_m[k][i, j] == pytest.approx(one.position_m[k], rel=1e-12, abs=1e-12)
+                assert result.displacement_m[k][i, j] == pytest.approx(one.displacement_m[k], rel=1e-9, abs=1e-12)
+
     def test_small_arrays_all_on_newtons_path_get_whole_arrays(self):
         heights = np.array([1.0, 20.0, 300.0])
         result = uniform.landing((0.0, 0.0, heights), (0.0, 0.0, 0.0), 40.0)
