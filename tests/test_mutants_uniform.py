@@ -294,10 +294,10 @@ class TestLanding:
         assert result.position_m[1][-1] == pytest.approx(one.position_m[1], rel=1e-13)
 
     def test_large_broadcast_grids_are_solved_in_chunks_alike(self):
-        # heights down a column, latitudes along a row: 210 × 180 cases (more than two chunks),
+        # heights down a column, latitudes a plain 1-D row: 210 × 180 cases (more than two chunks),
         # none given whole; the far start (1e7 m south) in one row sends those to the safe steps
         heights = np.linspace(1.0, 400.0, 210)[:, None]
-        lats = np.linspace(-89.0, 89.0, 180)[None, :]
+        lats = np.linspace(-89.0, 89.0, 180)
         x0 = np.zeros((210, 1))
         x0[5, 0] = 1e7
         result = uniform.landing((x0, 0.0, heights), (0.0, 2.0, 0.0), lats, 9.8, 1e-3)
@@ -305,7 +305,7 @@ class TestLanding:
         for vector in (result.position_m, result.displacement_m):
             assert [np.shape(x) for x in vector] == [(210, 180)] * 3 and not vector[2].any()
         for i, j in ((0, 0), (5, 3), (5, 179), (100, 91), (209, 179), (182, 0)):
-            one = uniform.landing((float(x0[i, 0]), 0.0, float(heights[i, 0])), (0.0, 2.0, 0.0), float(lats[0, j]),
+            one = uniform.landing((float(x0[i, 0]), 0.0, float(heights[i, 0])), (0.0, 2.0, 0.0), float(lats[j]),
                                   9.8, 1e-3)
             assert result.time_s[i, j] == pytest.approx(one.time_s, rel=1e-13)
             assert result.flat_time_s[i, j] == pytest.approx(one.flat_time_s, rel=1e-15)
