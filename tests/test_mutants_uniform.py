@@ -293,18 +293,24 @@ class TestLanding:
         one = uniform.landing((0.0, 0.0, float(heights[-1])), (0.0, 0.0, 0.0), 40.0, 9.8, OMEGA)
         assert result.position_m[1][-1] == pytest.approx(one.position_m[1], rel=1e-13)
 
-    def test_large_broadcast_grids_are_solved_in_chunks_alike(self):
-        # heights down a column, latitudes a plain 1-D row: 210 × 180 cases (more than two chunks),
-        # none given whole; the far start (1e7 m south) in one row sends those to the safe steps
+    @pytest.mark.parametrize("far_row", [5, 150])
+    def test_large_broadcast_grids_are_solved_in_chunks_alike(self, far_row):
+        # heights down a column, latitudes a plain 1-D row: 210 × 180 cases (three chunks of
+        # 16 384), none given whole; the far start (1e7 m south) in one row sends those cases to
+        # the safe steps: in the first chunk (row 5) or only in the second (row 150), the others
+        # all on Newton's path
         heights = np.linspace(1.0, 400.0, 210)[:, None]
         lats = np.linspace(-89.0, 89.0, 180)
         x0 = np.zeros((210, 1))
-        x0[5, 0] = 1e7
+        x0[far_row, 0] = 1e7
         result = uniform.landing((x0, 0.0, heights), (0.0, 2.0, 0.0), lats, 9.8, 1e-3)
         assert result.status.shape == (210, 180) and result.status.dtype == np.int8 and not result.status.any()
+        for value in (result.time_s, result.flat_time_s, result.time_shift_s):
+            assert value.shape == (210, 180) and value.dtype == float
         for vector in (result.position_m, result.displacement_m):
             assert [np.shape(x) for x in vector] == [(210, 180)] * 3 and not vector[2].any()
-        for i, j in ((0, 0), (5, 3), (5, 179), (100, 91), (209, 179), (182, 0)):
+            assert all(x.dtype == float for x in vector)
+        for i, j in ((0, 0), (far_row, 3), (far_row, 179), (100, 91), (209, 179), (182, 0)):
             one = uniform.landing((float(x0[i, 0]), 0.0, float(heights[i, 0])), (0.0, 2.0, 0.0), float(lats[j]),
                                   9.8, 1e-3)
             assert result.time_s[i, j] == pytest.approx(one.time_s, rel=1e-13)
