@@ -8,11 +8,13 @@ on), mpmath for the rotation integrals, published closed forms (mex61-mex66)."""
 
 import functools
 import math
+import warnings
 
 import mpmath
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
 import reference
 import reference_sphere as ref_sphere
@@ -114,6 +116,20 @@ class TestRotationIntegrals:
         a, b = uniform.rotation_integrals(np, small, None)  # forced through the closed forms' branch
         for k, t in enumerate(small):
             assert (a[k], b[k]) == pytest.approx(mp_integrals(t), rel=8 * EPS, abs=1e-300)
+
+    def test_no_warning_from_the_branch_not_taken(self):
+        # θ = 0 beside θ ≥ 1: the closed forms' 0/0 at θ = 0 must not even be computed (a user
+        # of the API would see a RuntimeWarning for a value that is fine)
+        theta = np.array([0.0, -0.0, 0.5, 1.0, 3.0])
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            a, b = uniform.rotation_integrals(np, theta)
+            landing = uniform.landing(R0, V0, LAT, G, np.array([0.0, 0.5]))  # θ = 0 and θ ≈ 3
+        assert a[0] == 0.0 and b[0] == 0.0 and a[1] == 0.0 and b[1] == 0.0
+        for k in (2, 3, 4):
+            assert (a[k], b[k]) == pytest.approx(mp_integrals(theta[k]), rel=8 * EPS)
+        assert list(landing.status) == [0, 0]
+        assert landing.time_s[0] == pytest.approx(ref_landing(R0, V0, LAT, G, 0.0).time, rel=1e-14)
 
     @pytest.mark.parametrize("largest", [0.0, 1e-8, 1e-3, 0.01, 0.1, 0.15, 0.31, 0.5, 0.99])
     def test_series_length_is_enough_and_shortest(self, largest):
@@ -277,6 +293,32 @@ class TestLanding:
         one = uniform.landing((0.0, 0.0, float(heights[-1])), (0.0, 0.0, 0.0), 40.0, 9.8, OMEGA)
         assert result.position_m[1][-1] == pytest.approx(one.position_m[1], rel=1e-13)
 
+    @pytest.mark.parametrize("far_row", [5, 150])
+    def test_large_broadcast_grids_are_solved_in_chunks_alike(self, far_row):
+        # heights down a column, latitudes a plain 1-D row: 210 × 180 cases (three chunks of
+        # 16 384), none given whole; the far start (1e7 m south) in one row sends those cases to
+        # the safe steps: in the first chunk (row 5) or only in the second (row 150), the others
+        # all on Newton's path
+        heights = np.linspace(1.0, 400.0, 210)[:, None]
+        lats = np.linspace(-89.0, 89.0, 180)
+        x0 = np.zeros((210, 1))
+        x0[far_row, 0] = 1e7
+        result = uniform.landing((x0, 0.0, heights), (0.0, 2.0, 0.0), lats, 9.8, 1e-3)
+        assert result.status.shape == (210, 180) and result.status.dtype == np.int8 and not result.status.any()
+        for value in (result.time_s, result.flat_time_s, result.time_shift_s):
+            assert value.shape == (210, 180) and value.dtype == float
+        for vector in (result.position_m, result.displacement_m):
+            assert [np.shape(x) for x in vector] == [(210, 180)] * 3 and not vector[2].any()
+            assert all(x.dtype == float for x in vector)
+        for i, j in ((0, 0), (far_row, 3), (far_row, 179), (100, 91), (209, 179), (182, 0)):
+            one = uniform.landing((float(x0[i, 0]), 0.0, float(heights[i, 0])), (0.0, 2.0, 0.0), float(lats[j]),
+                                  9.8, 1e-3)
+            assert result.time_s[i, j] == pytest.approx(one.time_s, rel=1e-13)
+            assert result.flat_time_s[i, j] == pytest.approx(one.flat_time_s, rel=1e-15)
+            for k in range(2):
+                assert result.position_m[k][i, j] == pytest.approx(one.position_m[k], rel=1e-12, abs=1e-12)
+                assert result.displacement_m[k][i, j] == pytest.approx(one.displacement_m[k], rel=1e-9, abs=1e-12)
+
     def test_small_arrays_all_on_newtons_path_get_whole_arrays(self):
         heights = np.array([1.0, 20.0, 300.0])
         result = uniform.landing((0.0, 0.0, heights), (0.0, 0.0, 0.0), 40.0)
@@ -357,6 +399,7 @@ class TestApex:
         lat, g, w = (np.array([c[k] for c in cases]) for k in (2, 3, 4))
         top = uniform.apex(r0, v0, lat, g, w)
         assert list(top.status) == [0] * len(cases)
+        assert top.status.dtype == np.int8 and top.status.shape == (len(cases),)  # as landing's
         for k, case in enumerate(cases):
             t_top, r_top = ref_apex(*case)
             one = uniform.apex(*case)
@@ -364,6 +407,81 @@ class TestApex:
             assert one.time_s == pytest.approx(t_top, rel=1e-11)
             for i in range(3):
                 assert top.position_m[i][k] == pytest.approx(r_top[i], rel=1e-9)
+
+    # Near the equator an eastward throw at 2ωv_e close to g is lifted by the vertical Coriolis
+    # force (Eötvös): its top comes at 3.5 and at 20 times the flat-Earth time v_z/g, while z stays
+    # concave throughout (2ω|v| < g). The bracket must be grown past the top before Newton is
+    # trusted with it; a top beyond the last doubling (20 > 17) goes to the safe steps.
+    LIFTED = [((0.0, 0.0, 0.0), (0.0, 70.0, 1.0), 0.0, 9.8, 0.05),
+              ((0.0, 0.0, 0.0), (0.0, 93.1, 0.1), 0.0, 9.8, 0.05)]
+
+    @staticmethod
+    def late_top(r0, v0, lat, g, w):
+        # tests/reference.py's apex integrates 3 flat flight times only: these need ~40
+        ref = reference.integrate(list(r0), list(v0), lat, g, w, t_end=100 * v0[2] / g)
+        t_top = brentq(lambda t: v0[2] - g * t + ref.solution.sol(t)[5], 0.0, ref.time, xtol=1e-300,
+                       rtol=4 * EPS, maxiter=500)
+        flat = np.array(r0) + np.array(v0) * t_top - 0.5 * g * np.array([0.0, 0.0, 1.0]) * t_top**2
+        return t_top, flat + ref.solution.sol(t_top)[:3]
+
+    @pytest.mark.parametrize("case", LIFTED)
+    def test_a_top_long_after_the_flat_earth_one(self, case):
+        t_top, r_top = self.late_top(*case)
+        assert t_top > 3 * case[1][2] / case[3]
+        top = uniform.apex(*case)
+        assert top.status == uniform.FOUND and top.time_s == pytest.approx(t_top, rel=1e-12)
+        assert close(top.position_m, r_top, 1e-9, 1e-12)
+        # in arrays: alone, and beside an ordinary throw
+        both = [case, (R0, V0, LAT, G, OMEGA)]
+        r0 = tuple(np.array([c[0][i] for c in both]) for i in range(3))
+        v0 = tuple(np.array([c[1][i] for c in both]) for i in range(3))
+        lat, g, w = (np.array([c[k] for c in both]) for k in (2, 3, 4))
+        tops = uniform.apex(r0, v0, lat, g, w)
+        assert list(tops.status) == [0, 0] and tops.status.dtype == np.int8
+        assert tops.time_s[0] == pytest.approx(t_top, rel=1e-12)
+        assert tops.time_s[1] == pytest.approx(ref_apex(*both[1])[0], rel=1e-11)
+        assert close([x[0] for x in tops.position_m], r_top, 1e-9, 1e-12)
+
+    @staticmethod
+    def first_top(r0, v0, lat, g, w):
+        """The first v_z = 0 going down, by a DOP853 event on the full equation of motion."""
+        wv = reference.omega_vector(lat, w)
+
+        def rhs(t, y):
+            r, v = y[:3], y[3:]
+            return np.concatenate([v, -g * np.array([0.0, 0.0, 1.0]) - 2 * np.cross(wv, v)
+                                   - np.cross(wv, np.cross(wv, r))])
+
+        def top(t, y):
+            return y[5]
+
+        top.terminal, top.direction = True, -1
+        sol = solve_ivp(rhs, (0.0, 100.0), np.array(r0 + v0, float), method="DOP853", rtol=1e-13, atol=1e-12,
+                        events=top)
+        return sol.t_events[0][0], sol.y_events[0][0][:3]
+
+    def test_a_fast_reversed_rotation_beside_a_slow_one(self):
+        # At the equator with ω = −0.7 rad/s (g = 3.8) the Coriolis force bends a throw into an
+        # inertial loop: z is not concave and v_z has more zeros than one; the first top is at
+        # 1.18 s (another comes at 9.0 s). In an array beside a slow case the shortcut bound over
+        # all cases (the largest |ω|, |r|, |v|) must not let the fast one be certified.
+        cases = [((0.0, 0.0, 0.0), (60.0, 0.0, 40.0), 0.0, 3.8, -0.7),
+                 ((0.0, 0.0, 0.0), (60.0, 0.0, 40.0), 0.0, 3.8, 1e-3)]
+        r0 = tuple(np.array([c[0][i] for c in cases]) for i in range(3))
+        v0 = tuple(np.array([c[1][i] for c in cases]) for i in range(3))
+        lat, g, w = (np.array([c[k] for c in cases]) for k in (2, 3, 4))
+        tops = uniform.apex(r0, v0, lat, g, w)
+        assert list(tops.status) == [0, 0]
+        for k, case in enumerate(cases):
+            t_ref, r_ref = self.first_top(*case)
+            one = uniform.apex(*case)
+            assert one.status == uniform.FOUND and one.time_s == pytest.approx(t_ref, rel=1e-10)
+            assert tops.time_s[k] == pytest.approx(t_ref, rel=1e-10)
+            assert close([x[k] for x in tops.position_m], r_ref, 1e-9, 1e-9)
+        assert tops.time_s[0] < 0.2 * tops.time_s[1]
+        alone = uniform.apex(*(tuple(np.array([x]) for x in v) for v in cases[0][:2]), np.array([0.0]), 3.8,
+                             np.array([-0.7]))
+        assert alone.time_s[0] == pytest.approx(tops.time_s[0], rel=1e-13)
 
     def test_an_apex_needs_an_upward_start(self):
         for vz in (0.0, -1.0):
@@ -457,6 +575,17 @@ class TestLaunch:
         # rounding (zero), 17ε is not
         assert launch._sum_or_zero(np, 1.0 + 8 * EPS, -(1.0 - 8 * EPS)) == 0.0
         assert launch._sum_or_zero(np, 1.0, -(1.0 - 17 * EPS)) == pytest.approx(17 * EPS, rel=1e-15)
+
+    def test_a_sum_just_above_the_rounding_bound_is_kept_exactly(self):
+        # pytest.approx's default abs=1e-12 would accept 0.0 for these tiny sums: compare exactly.
+        # 1 − (1 − kε) is exactly kε (Sterbenz); the terms' size is 2 − kε, the bound 8ε of it ≈ 16ε.
+        for k in (17, 18):
+            assert launch._sum_or_zero(np, 1.0, -(1.0 - k * EPS)) == k * EPS
+            kept = launch._sum_or_zero(np, np.array([1.0, 1.0]), np.array([-(1.0 - k * EPS), -1.0]))
+            assert kept[0] == k * EPS and kept[1] == 0.0
+        assert launch._sum_or_zero(np, 1.0, -(1.0 - 15 * EPS)) == 0.0  # 15ε < 8ε · (2 − 15ε)
+        small = -0.75 + 1e-12  # a sum far above rounding is the plain sum, not scaled
+        assert launch._sum_or_zero(np, 0.5, 0.25, small) == 0.75 + small
 
     def test_arrays_equal_scalar_calls(self):
         speed, angle, lat, azimuth = (np.array(v) for v in zip(*LAUNCHES))
