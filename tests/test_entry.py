@@ -122,8 +122,11 @@ def test_ctrl_c_ends_both_alike():
     assert entry.plan(words) is not None
     ends = []
     for program in (FAST, TYPER):
+        # Ctrl-C's default action in the child, as in a terminal: a test runner started in the
+        # background of a shell (`cmd &`) has SIGINT ignored, and Python then keeps it ignored.
         child = subprocess.Popen([sys.executable, "-c", program, *words], stdout=subprocess.PIPE,
-                                 stderr=subprocess.PIPE, env=ENV)
+                                 stderr=subprocess.PIPE, env=ENV,
+                                 preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
         assert child.stdout.readline().startswith(b"height_m,")  # the sweep is under way, its header written
         child.send_signal(signal.SIGINT)
         _out, err = child.communicate(timeout=120)
