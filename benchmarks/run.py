@@ -56,7 +56,7 @@ def report(name, ratio, limit, better="lower", detail=""):
     print(f"{'PASS' if ok else 'FAIL'}  {name:<44} ratio {ratio:8.3g}  (target {sign} {limit:g})  {detail}")
     if name in README_ROWS:
         unit = " MiB" if "MiB" in name else "×"
-        measured = f"{ratio:.3g} MiB" if unit == " MiB" else f"{ratio:.2f}× ({detail})"
+        measured = (f"{ratio:.3g} MiB" if unit == " MiB" else f"{ratio:.2f}× ({detail})") + ("" if ok else ": FAIL")
         rows[README_ROWS[name]] = (measured, f"{sign} {limit:g}{unit}")
 
 
