@@ -572,3 +572,23 @@ class TestStationFields:
         for radius in (math.nextafter(1e8, math.inf), 1e8 + 0.5):
             refused(lambda: platform.station(radius, 1e-4, 1.0), "radius_m", radius, "a radius of at most 1e8 m")
         refused(lambda: platform.station(100.0, 0.3, 100.0), "height_m", 100.0, "a height below the radius")
+
+
+class TestFoucaultWithoutRotation:
+    """A planet that does not turn (ω = 0): no precession, no Airy term, so both senses are 0
+    (neither clockwise nor counter-clockwise), the periods infinite and the plane unturned,
+    for plain numbers and arrays alike (kills `_sign` 7, 16, 17, 20, `_plane_turn_66`,
+    `foucault_310`: sign(0) made ±1, a still plane turned by a radian, a finite period)."""
+
+    def test_nothing_turns(self):
+        one = foucault.foucault(67.0, 48.85, 3.35, omega_rad_s=0.0, duration_s=3600.0)
+        many = foucault.foucault(np.array([67.0, 67.0]), np.array([48.85, -10.0]), 3.35, omega_rad_s=0.0,
+                                 duration_s=3600.0)
+        for r in (one, many):
+            assert np.all(np.asarray(r.airy_sense) == 0) and np.all(np.asarray(r.sense_total) == 0)
+            assert np.all(np.asarray(r.sense) == 0)
+            assert np.all(np.isinf(r.precession_period_total_h)) and np.all(np.isinf(r.precession_period_h))
+            assert np.all(np.asarray(r.plane_rotation_total_deg) == 0) and np.all(np.asarray(r.airy_rate_deg_h) == 0)
+        # A turning one, for contrast: the signs are those of the rates.
+        turning = foucault.foucault(67.0, -30.0, 3.35)
+        assert turning.sense_total == -1 and turning.airy_sense == 1 and turning.precession_period_total_h > 0
