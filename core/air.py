@@ -1246,17 +1246,26 @@ def _drop_scalar(h, lat, g, w, radius, body, air):
     return DropInAir(yl[0][1], yl[0][0], t[0], impact, status, re_, mach, top, impact / vt)
 
 
-def _launch_scalar(speed, angle, azimuth, lat, g, w, radius, body, air, budget):
-    from ._backend import require, sincos_deg
+def _shot_rules(xp, speed, azimuth, angle=None, distance=None):
+    """A shot's input checks, (name, value, ok, accepted), in the order they are reported: for
+    plain numbers (``require``) and arrays (``_check``) alike."""
+    rules = [] if distance is None else [
+        ("distance_m", distance, (distance > 0) & xp.isfinite(distance), "a distance > 0 m")]
+    rules.append(("speed_m_s", speed, (speed > 0) & (speed < 1e5), "a speed > 0 m/s (below 1e5 m/s)"))
+    if angle is not None:
+        rules.append(("angle_deg", angle, (angle > 0) & (angle <= 90), "an elevation in (0, 90] degrees"))
+    rules.append(("azimuth_deg", azimuth, xp.isfinite(azimuth), "a finite azimuth in degrees"))
+    return rules
 
-    require(ScalarMath, "speed_m_s", speed, 0 < speed < 1e5, "a speed > 0 m/s (below 1e5 m/s)")
-    require(ScalarMath, "angle_deg", angle, 0 < angle <= 90, "an elevation in (0, 90] degrees")
-    require(ScalarMath, "azimuth_deg", azimuth, math.isfinite(azimuth), "a finite azimuth in degrees")
+
+def _launch_scalar(speed, angle, azimuth, lat, g, w, radius, body, air, budget):
+    from ._backend import require
+
+    for rule in _shot_rules(ScalarMath, speed, azimuth, angle=angle):
+        require(ScalarMath, *rule)
     kinds = (_ROT, _NOROT, _VERT, _HORIZ) if budget else (_ROT, _NOROT)
     flights, ceiling = _scalar_flights(kinds, lat, g, w, radius, body, air)
-    sin_el, cos_el = sincos_deg(ScalarMath, angle)
-    sin_a, cos_a = sincos_deg(ScalarMath, azimuth)
-    v0 = [-speed * cos_el * cos_a, speed * cos_el * sin_a, speed * sin_el]
+    v0, (sin_a, cos_a) = _launch_velocity(ScalarMath, speed, angle, azimuth)
     t, yl, status, top, re_, mach, apex, _rec = _integrate_scalar(flights, [[0.0, 0.0, 0.0, *v0] for _ in kinds],
                                                                 ceiling, MAX_STEPS, False, True, RTOL)
     down = [-cos_a * y[0] + sin_a * y[1] for y in yl]
@@ -1324,9 +1333,8 @@ def launch_in_air(speed_m_s, angle_deg, azimuth_deg, lat_deg, g_m_s2=STANDARD_GR
 
     shape, (speed, angle, azimuth), site, b, a = _prepare(np, (speed_m_s, angle_deg, azimuth_deg), lat_deg,
                                                           g_m_s2, omega_rad_s, radius_m, body, air)
-    _check(np, "speed_m_s", speed, (speed > 0) & (speed < 1e5), "a speed > 0 m/s (below 1e5 m/s)", shape)
-    _check(np, "angle_deg", angle, (angle > 0) & (angle <= 90), "an elevation in (0, 90] degrees", shape)
-    _check(np, "azimuth_deg", azimuth, np.isfinite(azimuth), "a finite azimuth in degrees", shape)
+    for rule in _shot_rules(np, speed, azimuth, angle=angle):
+        _check(np, *rule, shape)
     n = speed.size
     kinds = (_ROT, _NOROT, _VERT, _HORIZ) if budget else (_ROT, _NOROT)
 
@@ -1384,9 +1392,8 @@ def elevation_for_distance(distance_m, speed_m_s, azimuth_deg, lat_deg, g_m_s2=S
 
     shape, (dist, speed, azimuth), site, b, a = _prepare(np, (distance_m, speed_m_s, azimuth_deg), lat_deg,
                                                          g_m_s2, omega_rad_s, radius_m, body, air)
-    _check(np, "distance_m", dist, (dist > 0) & np.isfinite(dist), "a distance > 0 m", shape)
-    _check(np, "speed_m_s", speed, (speed > 0) & (speed < 1e5), "a speed > 0 m/s (below 1e5 m/s)", shape)
-    _check(np, "azimuth_deg", azimuth, np.isfinite(azimuth), "a finite azimuth in degrees", shape)
+    for rule in _shot_rules(np, speed, azimuth, distance=dist):
+        _check(np, *rule, shape)
     n = dist.size
 
     def solve(law, ix):
@@ -1432,17 +1439,14 @@ def _elevation_scalar(x, speed, azimuth, lat, g, w, radius, body, air):
     one-liner's --distance then never imports it): the vector path's bracket of a flat shot
     and its root finder; None where the bracket does not hold (the caller then takes the
     vector path's grid)."""
-    from ._backend import require, sincos_deg
+    from ._backend import require
 
-    require(ScalarMath, "distance_m", x, x > 0 and math.isfinite(x), "a distance > 0 m")
-    require(ScalarMath, "speed_m_s", speed, 0 < speed < 1e5, "a speed > 0 m/s (below 1e5 m/s)")
-    require(ScalarMath, "azimuth_deg", azimuth, math.isfinite(azimuth), "a finite azimuth in degrees")
+    for rule in _shot_rules(ScalarMath, speed, azimuth, distance=x):
+        require(ScalarMath, *rule)
     flights, ceiling = _scalar_flights((_NOROT,), lat, g, w, radius, body, air)
-    sin_a, cos_a = sincos_deg(ScalarMath, azimuth)
 
     def rng(angle):
-        sin_el, cos_el = sincos_deg(ScalarMath, angle)
-        v0 = [-speed * cos_el * cos_a, speed * cos_el * sin_a, speed * sin_el]
+        v0, (sin_a, cos_a) = _launch_velocity(ScalarMath, speed, angle, azimuth)
         _t, yl, _status, *_rest = _integrate_scalar(flights, [[0.0, 0.0, 0.0, *v0]], ceiling, MAX_STEPS, False, False,
                                                     RTOL)
         return -cos_a * yl[0][0] + sin_a * yl[0][1]  # NaN when it does not land
@@ -1450,7 +1454,7 @@ def _elevation_scalar(x, speed, azimuth, lat, g, w, radius, body, air):
     guess = _vacuum_elevation(ScalarMath, x, speed, g)
     if not math.isfinite(guess):
         return None
-    a0 = min(max(guess, _FLAT_FIRST[0]), _FLAT_FIRST[1])
+    a0 = ScalarMath.clip(guess, *_FLAT_FIRST)
     r0 = rng(a0)
     if not (math.isfinite(r0) and 0 < r0 < x):
         return None
@@ -1590,8 +1594,8 @@ def _illinois(np, fun, lo, hi, iterations=60, ftol=None, f_ends=None):
         ang = np.clip(np.where(inside, secant, falsi), bottom, top)
         fm = fun(ang)
         prev, f_prev, cur, f_cur = cur, f_cur, ang, fm
-        same_lo = np.sign(fm) == np.sign(f_lo)
-        crossed = np.sign(fm) != np.sign(f_lo)
+        s_m, s_lo = np.sign(fm), np.sign(f_lo)
+        same_lo, crossed = s_m == s_lo, s_m != s_lo  # crossed, not ~same_lo: a plain bool's ~ is an int
         f_hi = np.where(same_lo & (side == 1), 0.5 * f_hi, f_hi)
         f_lo = np.where(crossed & (side == -1), 0.5 * f_lo, f_lo)
         lo, f_lo = np.where(same_lo, ang, lo), np.where(same_lo, fm, f_lo)
