@@ -396,7 +396,7 @@ def _json_object(record: dict, ensure_ascii: bool) -> str | None:
         elif value is None:
             text = "null"
         elif value is True or value is False:
-            text = "true" if value else "false"
+            text = _bool_text(value)
         elif kind is int:
             text = int.__repr__(value)
         elif isinstance(value, str):
@@ -409,6 +409,11 @@ def _json_object(record: dict, ensure_ascii: bool) -> str | None:
     return "{" + ", ".join(parts) + "}"
 
 
+def _bool_text(value) -> str:
+    """A flag's value in every machine format: JSON's spelling (which --input reads back)."""
+    return "true" if value else "false"
+
+
 def _plain(value) -> str:
     r"""A --plain value: a line of its own, so a backslash, TAB, CR or LF in it is escaped (\\ \t \r \n)."""
     if value is None:
@@ -416,7 +421,7 @@ def _plain(value) -> str:
     if type(value) is float:
         return repr(value)
     if type(value) is bool:
-        return "true" if value else "false"
+        return _bool_text(value)
     text = str(value)
     if "\\" in text or "\t" in text or "\n" in text or "\r" in text:
         text = text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n").replace("\r", "\\r")
@@ -427,7 +432,7 @@ def _csv_cell(value) -> str:
     if value is None:
         return ""
     if type(value) is bool:
-        return "true" if value else "false"  # as JSON spells them (and --input reads them)
+        return _bool_text(value)
     return repr(value) if type(value) is float else _csv_text(value)
 
 

@@ -1258,6 +1258,17 @@ def _shot_rules(xp, speed, azimuth, angle=None, distance=None):
     return rules
 
 
+def _along_shot(sin_a, cos_a, south, east):
+    """(right, down): a point (south, east) of F across and along the shot's azimuth."""
+    return sin_a * south + cos_a * east, -cos_a * south + sin_a * east
+
+
+def _budget_parts(right, down):
+    """The budget from the flights (rotating, none, ω sin λ only, ω cos λ only): each part's
+    lateral deflection and change of range against the flight without rotation."""
+    return right[2] - right[1], right[3] - right[1], down[2] - down[1], down[3] - down[1]
+
+
 def _launch_scalar(speed, angle, azimuth, lat, g, w, radius, body, air, budget):
     from ._backend import require
 
@@ -1268,12 +1279,10 @@ def _launch_scalar(speed, angle, azimuth, lat, g, w, radius, body, air, budget):
     v0, (sin_a, cos_a) = _launch_velocity(ScalarMath, speed, angle, azimuth)
     t, yl, status, top, re_, mach, apex, _rec = _integrate_scalar(flights, [[0.0, 0.0, 0.0, *v0] for _ in kinds],
                                                                 ceiling, MAX_STEPS, False, True, RTOL)
-    down = [-cos_a * y[0] + sin_a * y[1] for y in yl]
-    right = [sin_a * y[0] + cos_a * y[1] for y in yl]
+    right, down = zip(*(_along_shot(sin_a, cos_a, y[0], y[1]) for y in yl))
     impact = math.sqrt(sum(v * v for v in yl[0][3:]))
     nan = math.nan
-    parts = ((right[2] - right[1], right[3] - right[1], down[2] - down[1], down[3] - down[1]) if budget
-             else (nan, nan, nan, nan))
+    parts = _budget_parts(right, down) if budget else (nan, nan, nan, nan)
     if flights[0].law not in (SPHERE, CONSTANT_CD):
         re_ = nan
     return LaunchInAir(right[0] - right[1], down[0] - down[1], down[1], t[0], yl[0][1], yl[0][0], impact, apex,
@@ -1347,14 +1356,10 @@ def launch_in_air(speed_m_s, angle_deg, azimuth_deg, lat_deg, g_m_s2=STANDARD_GR
         prob = _Problem(np, lat, g, w, radius, (zero, zero, zero), v0, law, d, m, cd, bc, *pick(a), kinds=kinds,
                         shape=shape)
         t, yl, status, top, re_, mach, apex, _rec = _run_cases(prob, apex=True)
-        down = -cos_a * yl[0] + sin_a * yl[1]
-        right = sin_a * yl[0] + cos_a * yl[1]
+        right, down = _along_shot(sin_a, cos_a, yl[0], yl[1])
         impact = np.sqrt((yl[3:, 0] ** 2).sum(0))
         nan = np.full(ix.size, np.nan)
-        if budget:
-            parts = (right[2] - right[1], right[3] - right[1], down[2] - down[1], down[3] - down[1])
-        else:
-            parts = (nan, nan, nan, nan)
+        parts = _budget_parts(right, down) if budget else (nan, nan, nan, nan)
         re_out = np.where(law in (SPHERE, CONSTANT_CD), re_, np.nan)
         return (right[0] - right[1], down[0] - down[1], down[1], t[0], yl[1, 0], yl[0, 0], impact, apex, *parts,
                 status, re_out, mach, top)
@@ -1372,7 +1377,7 @@ def _ranges_no_rotation(np, angle, speed, azimuth, site, b, a, law, shape, rtol=
     prob = _Problem(np, lat, g, w, radius, (zero, zero, zero), v0, law, d, m, cd, bc, *a, kinds=(_NOROT,),
                     shape=shape)
     _t, yl, status, *_rest = _run_cases(prob, rtol=rtol)
-    return -cos_a * yl[0, 0] + sin_a * yl[1, 0], status
+    return _along_shot(sin_a, cos_a, yl[0, 0], yl[1, 0])[1], status
 
 
 def elevation_for_distance(distance_m, speed_m_s, azimuth_deg, lat_deg, g_m_s2=STANDARD_GRAVITY_M_S2,
@@ -1449,7 +1454,7 @@ def _elevation_scalar(x, speed, azimuth, lat, g, w, radius, body, air):
         v0, (sin_a, cos_a) = _launch_velocity(ScalarMath, speed, angle, azimuth)
         _t, yl, _status, *_rest = _integrate_scalar(flights, [[0.0, 0.0, 0.0, *v0]], ceiling, MAX_STEPS, False, False,
                                                     RTOL)
-        return -cos_a * yl[0][0] + sin_a * yl[0][1]  # NaN when it does not land
+        return _along_shot(sin_a, cos_a, yl[0][0], yl[0][1])[1]  # NaN when it does not land
 
     guess = _vacuum_elevation(ScalarMath, x, speed, g)
     if not math.isfinite(guess):
