@@ -19,7 +19,7 @@ def _peer(latitude, azimuth):
                     atmo=Atmo.icao(), latitude=latitude, azimuth=azimuth)
         calc = Calculator()
         calc.set_weapon_zero(shot, Unit.Meter(1000))
-        last = calc.fire(shot, trajectory_range=Unit.Meter(1000), trajectory_step=Unit.Meter(1000)).trajectory[-1]
+        last = calc.fire(shot, trajectory_range=Unit.Meter(1000), trajectory_step=Unit.Meter(1000)).records[-1]
     return float(last.time), float(last.windage.get_in(Unit.Meter))
 
 
@@ -32,8 +32,8 @@ def test_g7_rifle_shot_against_py_ballisticcalc():
     under a 1 km shot, which lowers the target by x²/2R ≈ 8 cm, no gravity
     gradient, no centrifugal term, no tilt of g), adds the Coriolis
     acceleration to a trajectory computed in a non-rotating frame, measures
-    range along its flat x axis, and has its own air (ICAO, its own
-    interpolation and step control). rotframe solves the rotating spherical
+    range along its flat x axis, and has its own air (ICAO) and step control
+    (its drag table's interpolant is the monotone cubic rotframe uses too). rotframe solves the rotating spherical
     Earth exactly, with the same flight without rotation as the reference for
     the drift. The drift itself is mostly ω sin λ acting for the time of flight,
     so the two agree to about the difference in their times of flight.
