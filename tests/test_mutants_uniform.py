@@ -853,3 +853,86 @@ class TestSeries:
         values = np.arange(6.0)
         assert list(series.take(values, np.array([5, 1]))) == [5.0, 1.0]
         assert series.take(3, np.array([0])) == 3
+
+
+# ── run 4: the small-rotation landing's Newton start, the concavity certificate ──
+
+def eom_state(r0, v0, lat, g, w, t_end, times):
+    """Position and velocity at ``times`` by DOP853 on the full equation of motion (uniform gravity)."""
+    wv = reference.omega_vector(lat, w)
+
+    def rhs(t, y):
+        r, v = y[:3], y[3:]
+        return np.concatenate([v, -g * np.array([0.0, 0.0, 1.0]) - 2 * np.cross(wv, v) - np.cross(wv, np.cross(wv, r))])
+
+    sol = solve_ivp(rhs, (0.0, t_end), np.array(r0 + v0, float), method="DOP853", rtol=1e-12, atol=1e-12,
+                    t_eval=times)
+    return sol.y[:3], sol.y[3:], wv
+
+
+class TestSecondOrderShift:
+    """The landing time's shift from the flat-Earth time, to second order in ω (the start of
+    Newton's iteration on the small-rotation path): δ = δ₁ + (ω²D₂ + ωD₁′δ₁ − gδ₁²/2)/W with
+    δ₁ = ωD₁/W. Checked against DOP853 landings at +ω and −ω: the odd part of the exact shift
+    is the first-order one up to O(ω³), the even part the second-order one up to O(ω⁴)."""
+
+    @staticmethod
+    def start_value(r0, v0, lat, g, w):
+        problem = uniform._problem(r0, v0, lat, g, w)[0]
+        descent = math.sqrt(v0[2] ** 2 + 2 * g * r0[2])
+        return uniform._second_order_shift(problem, (v0[2] + descent) / g, descent)
+
+    @pytest.mark.parametrize("r0, v0", [
+        # every part of D₂ of the same size: the centrifugal pull at r₀ (south and up), the Coriolis
+        # terms of v₀ (south, up, east) and a₀, the change of D₁ over δ₁ and the parabola's ½gδ₁²
+        ((500.0, -4.0, 120.0), (7.0, 30.0, 15.0)),
+        # 1000 km east of the origin the centrifugal pull has an east part ω²y₀ (1 cm/s² at
+        # ω = 1e-4 rad/s), whose Coriolis force lifts the body: D₁'s term −t³(n̂ × a₀)_z/3
+        ((0.0, 1e6, 50.0), (0.0, 3.0, 15.0)),
+    ])
+    def test_odd_and_even_parts_against_the_exact_shift(self, r0, v0):
+        lat, g, w = 40.0, 9.8, 1e-4
+        exact = [ref_landing(r0, v0, lat, g, x) for x in (w, -w)]
+        shift = [e.time - e.flat_time for e in exact]
+        start = [self.start_value(r0, v0, lat, g, x) for x in (w, -w)]
+        # ωT ≈ 7e-4: the parts left out are ~(ωT)² ≈ 5e-7 of those kept
+        assert start[0] - start[1] == pytest.approx(shift[0] - shift[1], rel=1e-5)
+        assert start[0] + start[1] == pytest.approx(shift[0] + shift[1], rel=1e-5)
+        # and the shift itself: the Eötvös delay ω T² cos λ v_east / W to first order
+        descent = math.sqrt(v0[2] ** 2 + 2 * g * r0[2])
+        t_flat = (v0[2] + descent) / g
+        eotvos = w * t_flat**2 * math.cos(math.radians(lat)) * v0[1] / descent
+        assert 0.5 * (shift[0] - shift[1]) == pytest.approx(eotvos, rel=1e-2)
+
+    def test_arrays_give_the_scalar_starts(self):
+        r0, v0, lat, g = (500.0, -4.0, 120.0), (7.0, 30.0, 15.0), 40.0, 9.8
+        rates = np.array([1e-4, -3e-4, 0.0])
+        problem = uniform._problem(r0, v0, lat, g, rates)[0]
+        descent = math.sqrt(v0[2] ** 2 + 2 * g * r0[2])
+        many = uniform._second_order_shift(problem, (v0[2] + descent) / g, descent)
+        for k, w in enumerate(rates):
+            assert many[k] == pytest.approx(self.start_value(r0, v0, lat, g, float(w)), rel=1e-15, abs=0.0)
+        assert many[2] == 0.0
+
+
+class TestConcavityCertificate:
+    """_concave_until(problem, t) certifies a_z < 0 over [0, t] (then z has one zero and v_z one
+    zero there, and Newton's root is the first landing or top). It must never certify a flight
+    that is pushed up: checked on a drop at the equator of a planet turning at 0.1 rad/s, whose
+    fall is bent eastward until the Coriolis force on it beats gravity (a_z > 0 after ~8 s)."""
+
+    DROP = ((0.0, 0.0, 100.0), (0.0, 0.0, 0.0), 0.0, 9.8, 0.1)
+
+    def test_a_flight_pushed_up_is_not_certified(self):
+        times = np.linspace(0.0, 10.0, 101)
+        r, v, wv = eom_state(*self.DROP, 10.0, times)
+        acc_z = -self.DROP[3] - 2 * np.cross(wv, v.T)[:, 2] - np.cross(wv, np.cross(wv, r.T))[:, 2]
+        assert acc_z[10] < 0 and acc_z[-1] > 1.0  # concave over the first second, not over ten
+        problem = uniform._problem(*self.DROP)[0]
+        assert uniform._concave_until(problem, 1.0)
+        assert not uniform._concave_until(problem, 10.0)
+        # in an array, beside a slow planet's drop (certified): the bound over all cases fails
+        # and the cases are judged one by one
+        both = uniform._problem((0.0, 0.0, 100.0), (0.0, 0.0, 0.0), 0.0, 9.8, np.array([0.1, 1e-4]))[0]
+        assert list(uniform._concave_until(both, 10.0)) == [False, True]
+        assert list(uniform._concave_until(both, np.array([1.0, 10.0]))) == [True, True]
