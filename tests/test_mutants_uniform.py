@@ -936,3 +936,37 @@ class TestConcavityCertificate:
         both = uniform._problem((0.0, 0.0, 100.0), (0.0, 0.0, 0.0), 0.0, 9.8, np.array([0.1, 1e-4]))[0]
         assert list(uniform._concave_until(both, 10.0)) == [False, True]
         assert list(uniform._concave_until(both, np.array([1.0, 10.0]))) == [True, True]
+
+
+class TestSmallRotationBoundary:
+    # the small-rotation (Newton) path is taken for 1.5·|ω|·t_flat < 0.1: here t_flat = 2v_z/g =
+    # 1 s exactly and 1.5·ω = 0.1 exactly in floating point, the boundary itself (safe steps)
+    W = 0.1 / 1.5
+
+    @pytest.mark.parametrize("w", [W, np.nextafter(W, 0.0)])
+    def test_the_boundary_and_just_below_it(self, w):
+        assert 1.5 * abs(w) * 1.0 <= 0.1
+        ref = ref_landing((0.0, 0.0, 0.0), (0.0, 3.0, 1.0), 30.0, 2.0, float(w))
+        one = uniform.landing((0.0, 0.0, 0.0), (0.0, 3.0, 1.0), 30.0, 2.0, w)
+        many = uniform.landing((0.0, 0.0, 0.0), (0.0, np.array([3.0, 3.0]), 1.0), 30.0, 2.0, w)
+        assert one.flat_time_s == 1.0 and one.status == uniform.FOUND
+        assert list(many.status) == [0, 0] and many.status.dtype == np.int8
+        for time, shift, disp in ((one.time_s, one.time_shift_s, one.displacement_m),
+                                  (many.time_s[1], many.time_shift_s[1], [x[1] for x in many.displacement_m])):
+            assert time == pytest.approx(ref.time, rel=1e-13)
+            assert shift == pytest.approx(ref.time - ref.flat_time, rel=1e-9)
+            assert close(disp, ref.displacement, 1e-9, 1e-15)
+
+
+class TestGravityRefused:
+    @pytest.mark.parametrize("call", ["state_at", "landing", "apex"])
+    def test_a_gravity_not_above_zero_is_named_with_its_value(self, call):
+        run = {"state_at": lambda g: uniform.state_at(1.0, R0, V0, LAT, g),
+               "landing": lambda g: uniform.landing(R0, V0, LAT, g),
+               "apex": lambda g: uniform.apex(R0, V0, LAT, g)}[call]
+        for g, value, index in ((0.0, 0.0, None), (-2.5, -2.5, None), (np.array([9.8, -1.0, 3.0]), -1.0, (1,))):
+            with pytest.raises(InvalidInput) as info:
+                run(g)
+            assert info.value.parameter == "g_m_s2" and info.value.accepted == "a finite number > 0"
+            assert info.value.value == value and info.value.index == index
+            assert str(info.value).startswith("g_m_s2 must be a finite number > 0, got ")
