@@ -18,7 +18,7 @@ from scipy.optimize import brentq
 
 import reference
 import reference_sphere as ref_sphere
-from rotframe.core import InvalidInput, fall, frame, launch, series, uniform
+from rotframe.core import InvalidInput, fall, frame, launch, series, sphere, uniform
 from rotframe.core.constants import EARTH_MEAN_RADIUS_M as R_EARTH
 from rotframe.core.constants import EARTH_ROTATION_RATE_RAD_S as OMEGA
 from rotframe.core.constants import STANDARD_GRAVITY_M_S2 as G0
@@ -970,3 +970,36 @@ class TestGravityRefused:
             assert info.value.parameter == "g_m_s2" and info.value.accepted == "a finite number > 0"
             assert info.value.value == value and info.value.index == index
             assert str(info.value).startswith("g_m_s2 must be a finite number > 0, got ")
+
+
+class TestSafeStepsEdgeCases:
+    def test_at_the_pole_the_top_is_the_flat_earth_one_even_on_a_fast_planet(self):
+        # at the pole the rotation axis is vertical: a_z = −g exactly (the Coriolis and
+        # centrifugal forces are horizontal), so v_z = v_z0 − g t; at ω = 0.5 rad/s the apex is
+        # found by safe steps, whose model of v_z then has no curvature (ȧ_z = 0 exactly)
+        for lat in (90.0, -90.0):
+            top = uniform.apex((0.0, 0.0, 0.0), (3.0, 4.0, 10.0), lat, 9.8, 0.5)
+            assert top.status == uniform.FOUND
+            assert top.time_s == pytest.approx(10.0 / 9.8, rel=4 * EPS)
+            assert top.position_m[2] == pytest.approx(100.0 / 19.6, rel=4 * EPS)
+            t_ref, r_ref = TestApex.first_top((0.0, 0.0, 0.0), (3.0, 4.0, 10.0), lat, 9.8, 0.5)
+            assert top.time_s == pytest.approx(t_ref, rel=1e-10)
+            assert close(top.position_m, r_ref, 1e-9, 1e-9)
+            with warnings.catch_warnings():
+                warnings.simplefilter("error")
+                tops = uniform.apex((0.0, 0.0, 0.0), (3.0, 4.0, np.array([10.0, 5.0])), lat, 9.8, 0.5)
+            assert list(tops.status) == [0, 0]
+            assert list(tops.time_s) == pytest.approx([10.0 / 9.8, 5.0 / 9.8], rel=4 * EPS)
+
+    def test_the_sphere_models_arrays_are_float_arrays(self):
+        # the safe steps (shared with core/sphere.py) fill their own result arrays
+        land = sphere.landing((0.0, 0.0, np.array([100.0, 10.0])), (5.0, 3.0, np.array([20.0, 1.0])), 30.0, 9.8,
+                              np.array([0.05, 1e-4]), 1e5)
+        top = sphere.apex((0.0, 0.0, np.array([100.0, 10.0])), (5.0, 3.0, np.array([20.0, 1.0])), 30.0, 9.8,
+                          np.array([0.05, 1e-4]), 1e5)
+        for result in (land, top):
+            assert list(result.status) == [0, 0]
+            assert result.time_s.dtype == np.float64 and result.time_s.shape == (2,)
+            assert all(x.dtype == np.float64 and x.shape == (2,) for x in result.position_m)
+        one = sphere.landing((0.0, 0.0, 10.0), (5.0, 3.0, 1.0), 30.0, 9.8, 1e-4, 1e5)
+        assert land.time_s[1] == pytest.approx(one.time_s, rel=1e-13)
