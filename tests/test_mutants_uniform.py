@@ -1003,3 +1003,24 @@ class TestSafeStepsEdgeCases:
             assert all(x.dtype == np.float64 and x.shape == (2,) for x in result.position_m)
         one = sphere.landing((0.0, 0.0, 10.0), (5.0, 3.0, 1.0), 30.0, 9.8, 1e-4, 1e5)
         assert land.time_s[1] == pytest.approx(one.time_s, rel=1e-13)
+
+    def test_a_sphere_flight_that_lands_before_its_top_has_no_apex(self):
+        # 825 km planet turning at 0.0075 rad/s, near its pole: a fast shot (3.3 km/s, 7° up) comes
+        # down before v_z (along the start's plumb line) reaches 0; the safe steps of the apex
+        # search are guarded by the height above the ground, which reaches 0 first: NEVER
+        case = ((0.0, 0.0, 0.0), (-1000.0, -2400.0, 300.0), 85.0, 9.8, 0.0075, 8.25e5)
+        flight = ref_fly(*case)
+        assert flight.apex is None and flight.landing is not None
+        top = sphere.apex(*case)
+        assert top.status == sphere.NEVER and math.isnan(top.time_s)
+        tops = sphere.apex(case[0], (-1000.0, -2400.0, np.array([300.0, 300.0])), *case[2:])
+        assert list(tops.status) == [sphere.NEVER] * 2 and np.isnan(tops.time_s).all()
+
+    def test_a_small_hop_on_the_sphere_model_has_its_top(self):
+        # a hop of 5 cm from the ground: the height stays below 1 m throughout and is not "the
+        # ground reached first"; the top is the flat-Earth one to O(ω, h/R)
+        for vz in (1.0, 0.1):
+            top = sphere.apex((0.0, 0.0, 0.0), (0.3, 0.2, vz), 40.0, 9.8, OMEGA, 6.371e6)
+            assert top.status == uniform.FOUND
+            assert top.time_s == pytest.approx(vz / 9.8, rel=1e-4)
+            assert top.position_m[2] == pytest.approx(vz * vz / 19.6, rel=1e-4)
