@@ -1005,7 +1005,7 @@ class TestSafeStepsEdgeCases:
         assert land.time_s[1] == pytest.approx(one.time_s, rel=1e-13)
 
     def test_a_sphere_flight_that_lands_before_its_top_has_no_apex(self):
-        # 825 km planet turning at 0.0075 rad/s, near its pole: a fast shot (3.3 km/s, 7° up) comes
+        # 825 km planet turning at 0.0075 rad/s, near its pole: a fast shot (2.6 km/s, 7° up) comes
         # down before v_z (along the start's plumb line) reaches 0; the safe steps of the apex
         # search are guarded by the height above the ground, which reaches 0 first: NEVER
         case = ((0.0, 0.0, 0.0), (-1000.0, -2400.0, 300.0), 85.0, 9.8, 0.0075, 8.25e5)
@@ -1024,3 +1024,10 @@ class TestSafeStepsEdgeCases:
             assert top.status == uniform.FOUND
             assert top.time_s == pytest.approx(vz / 9.8, rel=1e-4)
             assert top.position_m[2] == pytest.approx(vz * vz / 19.6, rel=1e-4)
+        # on a 500 m body turning at 0.1 rad/s (ω²R = 5 m/s²) the top of that hop takes several
+        # safe steps, each below 1 m of height: still the top, against the reference flight
+        case = ((0.0, 0.0, 0.0), (0.3, 0.2, 1.0), 40.0, 9.8, 0.1, 500.0)
+        top = sphere.apex(*case)
+        flight = ref_fly(*case)
+        assert top.status == uniform.FOUND and top.time_s == pytest.approx(flight.apex.time, rel=1e-10)
+        assert close(top.position_m, flight.apex.position, 1e-8, 1e-10)
