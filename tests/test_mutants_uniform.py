@@ -18,7 +18,7 @@ from scipy.optimize import brentq
 
 import reference
 import reference_sphere as ref_sphere
-from rotframe.core import InvalidInput, fall, frame, launch, series, uniform
+from rotframe.core import InvalidInput, fall, frame, launch, series, sphere, uniform
 from rotframe.core.constants import EARTH_MEAN_RADIUS_M as R_EARTH
 from rotframe.core.constants import EARTH_ROTATION_RATE_RAD_S as OMEGA
 from rotframe.core.constants import STANDARD_GRAVITY_M_S2 as G0
@@ -853,3 +853,181 @@ class TestSeries:
         values = np.arange(6.0)
         assert list(series.take(values, np.array([5, 1]))) == [5.0, 1.0]
         assert series.take(3, np.array([0])) == 3
+
+
+# ── run 4: the small-rotation landing's Newton start, the concavity certificate ──
+
+def eom_state(r0, v0, lat, g, w, t_end, times):
+    """Position and velocity at ``times`` by DOP853 on the full equation of motion (uniform gravity)."""
+    wv = reference.omega_vector(lat, w)
+
+    def rhs(t, y):
+        r, v = y[:3], y[3:]
+        return np.concatenate([v, -g * np.array([0.0, 0.0, 1.0]) - 2 * np.cross(wv, v) - np.cross(wv, np.cross(wv, r))])
+
+    sol = solve_ivp(rhs, (0.0, t_end), np.array(r0 + v0, float), method="DOP853", rtol=1e-12, atol=1e-12,
+                    t_eval=times)
+    return sol.y[:3], sol.y[3:], wv
+
+
+class TestSecondOrderShift:
+    """The landing time's shift from the flat-Earth time, to second order in ω (the start of
+    Newton's iteration on the small-rotation path): δ = δ₁ + (ω²D₂ + ωD₁′δ₁ − gδ₁²/2)/W with
+    δ₁ = ωD₁/W. Checked against DOP853 landings at +ω and −ω: the odd part of the exact shift
+    is the first-order one up to O(ω³), the even part the second-order one up to O(ω⁴)."""
+
+    @staticmethod
+    def start_value(r0, v0, lat, g, w):
+        problem = uniform._problem(r0, v0, lat, g, w)[0]
+        descent = math.sqrt(v0[2] ** 2 + 2 * g * r0[2])
+        return uniform._second_order_shift(problem, (v0[2] + descent) / g, descent)
+
+    @pytest.mark.parametrize("r0, v0", [
+        # every part of D₂ of the same size: the centrifugal pull at r₀ (south and up), the Coriolis
+        # terms of v₀ (south, up, east) and a₀, the change of D₁ over δ₁ and the parabola's ½gδ₁²
+        ((500.0, -4.0, 120.0), (7.0, 30.0, 15.0)),
+        # 1000 km east of the origin the centrifugal pull has an east part ω²y₀ (1 cm/s² at
+        # ω = 1e-4 rad/s), whose Coriolis force lifts the body: D₁'s term −t³(n̂ × a₀)_z/3
+        ((0.0, 1e6, 50.0), (0.0, 3.0, 15.0)),
+    ])
+    def test_odd_and_even_parts_against_the_exact_shift(self, r0, v0):
+        lat, g, w = 40.0, 9.8, 1e-4
+        exact = [ref_landing(r0, v0, lat, g, x) for x in (w, -w)]
+        shift = [e.time - e.flat_time for e in exact]
+        start = [self.start_value(r0, v0, lat, g, x) for x in (w, -w)]
+        # ωT ≈ 7e-4: the parts left out are ~(ωT)² ≈ 5e-7 of those kept
+        assert start[0] - start[1] == pytest.approx(shift[0] - shift[1], rel=1e-5)
+        assert start[0] + start[1] == pytest.approx(shift[0] + shift[1], rel=1e-5)
+        # and the shift itself: the Eötvös delay ω T² cos λ v_east / W to first order
+        descent = math.sqrt(v0[2] ** 2 + 2 * g * r0[2])
+        t_flat = (v0[2] + descent) / g
+        eotvos = w * t_flat**2 * math.cos(math.radians(lat)) * v0[1] / descent
+        assert 0.5 * (shift[0] - shift[1]) == pytest.approx(eotvos, rel=1e-2)
+
+    def test_arrays_give_the_scalar_starts(self):
+        r0, v0, lat, g = (500.0, -4.0, 120.0), (7.0, 30.0, 15.0), 40.0, 9.8
+        rates = np.array([1e-4, -3e-4, 0.0])
+        problem = uniform._problem(r0, v0, lat, g, rates)[0]
+        descent = math.sqrt(v0[2] ** 2 + 2 * g * r0[2])
+        many = uniform._second_order_shift(problem, (v0[2] + descent) / g, descent)
+        for k, w in enumerate(rates):
+            assert many[k] == pytest.approx(self.start_value(r0, v0, lat, g, float(w)), rel=1e-15, abs=0.0)
+        assert many[2] == 0.0
+
+
+class TestConcavityCertificate:
+    """_concave_until(problem, t) certifies a_z < 0 over [0, t] (then z has one zero and v_z one
+    zero there, and Newton's root is the first landing or top). It must never certify a flight
+    that is pushed up: checked on a drop at the equator of a planet turning at 0.1 rad/s, whose
+    fall is bent eastward until the Coriolis force on it beats gravity (a_z > 0 after ~8 s)."""
+
+    DROP = ((0.0, 0.0, 100.0), (0.0, 0.0, 0.0), 0.0, 9.8, 0.1)
+
+    def test_a_flight_pushed_up_is_not_certified(self):
+        times = np.linspace(0.0, 10.0, 101)
+        r, v, wv = eom_state(*self.DROP, 10.0, times)
+        acc_z = -self.DROP[3] - 2 * np.cross(wv, v.T)[:, 2] - np.cross(wv, np.cross(wv, r.T))[:, 2]
+        assert acc_z[10] < 0 and acc_z[-1] > 1.0  # concave over the first second, not over ten
+        problem = uniform._problem(*self.DROP)[0]
+        assert uniform._concave_until(problem, 1.0)
+        assert not uniform._concave_until(problem, 10.0)
+        # in an array, beside a slow planet's drop (certified): the bound over all cases fails
+        # and the cases are judged one by one
+        both = uniform._problem((0.0, 0.0, 100.0), (0.0, 0.0, 0.0), 0.0, 9.8, np.array([0.1, 1e-4]))[0]
+        assert list(uniform._concave_until(both, 10.0)) == [False, True]
+        assert list(uniform._concave_until(both, np.array([1.0, 10.0]))) == [True, True]
+
+
+class TestSmallRotationBoundary:
+    # the small-rotation (Newton) path is taken for 1.5·|ω|·t_flat < 0.1: here t_flat = 2v_z/g =
+    # 1 s exactly and 1.5·ω = 0.1 exactly in floating point, the boundary itself (safe steps)
+    W = 0.1 / 1.5
+
+    @pytest.mark.parametrize("w", [W, np.nextafter(W, 0.0)])
+    def test_the_boundary_and_just_below_it(self, w):
+        assert 1.5 * abs(w) * 1.0 <= 0.1
+        ref = ref_landing((0.0, 0.0, 0.0), (0.0, 3.0, 1.0), 30.0, 2.0, float(w))
+        one = uniform.landing((0.0, 0.0, 0.0), (0.0, 3.0, 1.0), 30.0, 2.0, w)
+        many = uniform.landing((0.0, 0.0, 0.0), (0.0, np.array([3.0, 3.0]), 1.0), 30.0, 2.0, w)
+        assert one.flat_time_s == 1.0 and one.status == uniform.FOUND
+        assert list(many.status) == [0, 0] and many.status.dtype == np.int8
+        for time, shift, disp in ((one.time_s, one.time_shift_s, one.displacement_m),
+                                  (many.time_s[1], many.time_shift_s[1], [x[1] for x in many.displacement_m])):
+            assert time == pytest.approx(ref.time, rel=1e-13)
+            assert shift == pytest.approx(ref.time - ref.flat_time, rel=1e-9)
+            assert close(disp, ref.displacement, 1e-9, 1e-15)
+
+
+class TestGravityRefused:
+    @pytest.mark.parametrize("call", ["state_at", "landing", "apex"])
+    def test_a_gravity_not_above_zero_is_named_with_its_value(self, call):
+        run = {"state_at": lambda g: uniform.state_at(1.0, R0, V0, LAT, g),
+               "landing": lambda g: uniform.landing(R0, V0, LAT, g),
+               "apex": lambda g: uniform.apex(R0, V0, LAT, g)}[call]
+        for g, value, index in ((0.0, 0.0, None), (-2.5, -2.5, None), (np.array([9.8, -1.0, 3.0]), -1.0, (1,))):
+            with pytest.raises(InvalidInput) as info:
+                run(g)
+            assert info.value.parameter == "g_m_s2" and info.value.accepted == "a finite number > 0"
+            assert info.value.value == value and info.value.index == index
+            assert str(info.value).startswith("g_m_s2 must be a finite number > 0, got ")
+
+
+class TestSafeStepsEdgeCases:
+    def test_at_the_pole_the_top_is_the_flat_earth_one_even_on_a_fast_planet(self):
+        # at the pole the rotation axis is vertical: a_z = −g exactly (the Coriolis and
+        # centrifugal forces are horizontal), so v_z = v_z0 − g t; at ω = 0.5 rad/s the apex is
+        # found by safe steps, whose model of v_z then has no curvature (ȧ_z = 0 exactly)
+        for lat in (90.0, -90.0):
+            top = uniform.apex((0.0, 0.0, 0.0), (3.0, 4.0, 10.0), lat, 9.8, 0.5)
+            assert top.status == uniform.FOUND
+            assert top.time_s == pytest.approx(10.0 / 9.8, rel=4 * EPS)
+            assert top.position_m[2] == pytest.approx(100.0 / 19.6, rel=4 * EPS)
+            t_ref, r_ref = TestApex.first_top((0.0, 0.0, 0.0), (3.0, 4.0, 10.0), lat, 9.8, 0.5)
+            assert top.time_s == pytest.approx(t_ref, rel=1e-10)
+            assert close(top.position_m, r_ref, 1e-9, 1e-9)
+            with warnings.catch_warnings():
+                warnings.simplefilter("error")
+                tops = uniform.apex((0.0, 0.0, 0.0), (3.0, 4.0, np.array([10.0, 5.0])), lat, 9.8, 0.5)
+            assert list(tops.status) == [0, 0]
+            assert list(tops.time_s) == pytest.approx([10.0 / 9.8, 5.0 / 9.8], rel=4 * EPS)
+
+    def test_the_sphere_models_arrays_are_float_arrays(self):
+        # the safe steps (shared with core/sphere.py) fill their own result arrays
+        land = sphere.landing((0.0, 0.0, np.array([100.0, 10.0])), (5.0, 3.0, np.array([20.0, 1.0])), 30.0, 9.8,
+                              np.array([0.05, 1e-4]), 1e5)
+        top = sphere.apex((0.0, 0.0, np.array([100.0, 10.0])), (5.0, 3.0, np.array([20.0, 1.0])), 30.0, 9.8,
+                          np.array([0.05, 1e-4]), 1e5)
+        for result in (land, top):
+            assert list(result.status) == [0, 0]
+            assert result.time_s.dtype == np.float64 and result.time_s.shape == (2,)
+            assert all(x.dtype == np.float64 and x.shape == (2,) for x in result.position_m)
+        one = sphere.landing((0.0, 0.0, 10.0), (5.0, 3.0, 1.0), 30.0, 9.8, 1e-4, 1e5)
+        assert land.time_s[1] == pytest.approx(one.time_s, rel=1e-13)
+
+    def test_a_sphere_flight_that_lands_before_its_top_has_no_apex(self):
+        # 825 km planet turning at 0.0075 rad/s, near its pole: a fast shot (2.6 km/s, 7° up) comes
+        # down before v_z (along the start's plumb line) reaches 0; the safe steps of the apex
+        # search are guarded by the height above the ground, which reaches 0 first: NEVER
+        case = ((0.0, 0.0, 0.0), (-1000.0, -2400.0, 300.0), 85.0, 9.8, 0.0075, 8.25e5)
+        flight = ref_fly(*case)
+        assert flight.apex is None and flight.landing is not None
+        top = sphere.apex(*case)
+        assert top.status == sphere.NEVER and math.isnan(top.time_s)
+        tops = sphere.apex(case[0], (-1000.0, -2400.0, np.array([300.0, 300.0])), *case[2:])
+        assert list(tops.status) == [sphere.NEVER] * 2 and np.isnan(tops.time_s).all()
+
+    def test_a_small_hop_on_the_sphere_model_has_its_top(self):
+        # a hop of 5 cm from the ground: the height stays below 1 m throughout and is not "the
+        # ground reached first"; the top is the flat-Earth one to O(ω, h/R)
+        for vz in (1.0, 0.1):
+            top = sphere.apex((0.0, 0.0, 0.0), (0.3, 0.2, vz), 40.0, 9.8, OMEGA, 6.371e6)
+            assert top.status == uniform.FOUND
+            assert top.time_s == pytest.approx(vz / 9.8, rel=1e-4)
+            assert top.position_m[2] == pytest.approx(vz * vz / 19.6, rel=1e-4)
+        # on a 500 m body turning at 0.1 rad/s (ω²R = 5 m/s²) the top of that hop takes several
+        # safe steps, each below 1 m of height: still the top, against the reference flight
+        case = ((0.0, 0.0, 0.0), (0.3, 0.2, 1.0), 40.0, 9.8, 0.1, 500.0)
+        top = sphere.apex(*case)
+        flight = ref_fly(*case)
+        assert top.status == uniform.FOUND and top.time_s == pytest.approx(flight.apex.time, rel=1e-10)
+        assert close(top.position_m, flight.apex.position, 1e-8, 1e-10)
