@@ -443,8 +443,10 @@ def landing(
     if type(result.status) is int:  # solved in one piece, every case landed
         shape = xp.shape(result.time_s)
         zeros = xp.zeros(shape)
+        # The flat-Earth time depends on the start alone: an array of ω alone left it one value.
         result = result._replace(status=xp.zeros(shape, dtype=xp.int8), position_m=(*result.position_m[:2], zeros),
-                                 displacement_m=(*result.displacement_m[:2], zeros))
+                                 displacement_m=(*result.displacement_m[:2], zeros),
+                                 flat_time_s=result.flat_time_s + zeros)
     return result
 
 

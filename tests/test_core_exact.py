@@ -116,6 +116,23 @@ def test_arrays_broadcast_and_equal_scalar_calls():
             assert table.south_second_m[i, j] == pytest.approx(one.south_second_m, rel=1e-15, abs=1e-300)
 
 
+@pytest.mark.parametrize("omegas", [(7.292115e-5, 1e-4), (7.292115e-5, 0.5)], ids=["closed form", "safe steps"])
+def test_landing_of_an_omega_array_has_its_shape(omegas):
+    """Only ω an array: every field of the landing has the array's shape, whether the
+    closed form's Newton step (small ω t) or the safe steps (a fast turn) solved it, and
+    each case equals its scalar call."""
+    omega = np.array(omegas)
+    result = uniform.landing((0.0, 0.0, 0.0), (0.0, 10.0, 20.0), 45.0, 9.81, omega)
+    for name in ("time_s", "flat_time_s", "time_shift_s", "status"):
+        assert np.shape(getattr(result, name)) == omega.shape, name
+    for name in ("position_m", "displacement_m"):
+        assert all(np.shape(v) == omega.shape for v in getattr(result, name)), name
+    for k, w in enumerate(omegas):
+        one = uniform.landing((0.0, 0.0, 0.0), (0.0, 10.0, 20.0), 45.0, 9.81, w)
+        assert result.flat_time_s[k] == one.flat_time_s == 40.0 / 9.81
+        assert result.time_s[k] == pytest.approx(one.time_s, rel=1e-14, abs=0)
+
+
 def test_scalar_call_returns_floats():
     """Plain floats in, plain numbers out: floats, and ints for the status codes."""
     result = launch.launch(100.0, 45.0, 45.0)
