@@ -592,3 +592,30 @@ class TestFoucaultWithoutRotation:
         # A turning one, for contrast: the signs are those of the rates.
         turning = foucault.foucault(67.0, -30.0, 3.35)
         assert turning.sense_total == -1 and turning.airy_sense == 1 and turning.precession_period_total_h > 0
+
+
+class TestFoucaultDefaultsAndSolarDay:
+    """Run 4's survivors of `foucault`: the default release distance (1 m, as the path functions'
+    `amplitude_m=1.0`) and the solar-day period's two edges, a planet that does not turn (no
+    day at all: infinite) and one turning at exactly 1 rad/s (a day of 24 h·Ω_E/1 rad/s, not
+    infinite; kills `foucault_1`: a 2 m default, and `foucault_215`: `ω != 1` for `ω != 0`)."""
+
+    def test_the_default_swing_is_released_one_metre_out(self):
+        expected, _wz = pendulum_reference(67.0, 48.85, 1.0, 2 * math.pi / OMEGA_EARTH, G0, OMEGA_EARTH, 0.0)
+        got = foucault.foucault(67.0, 48.85)
+        for name in ("amplitude_angle_deg", "period_effect", "precession_rate_rest_deg_h", "ellipse_minor_m",
+                     "airy_rate_deg_h", "swing_period_finite_s"):
+            assert getattr(got, name) == pytest.approx(expected[name], rel=1e-12, abs=1e-300), name
+        assert got.amplitude_angle_deg == pytest.approx(math.degrees(math.asin(1.0 / 67.0)), rel=1e-14)
+
+    @pytest.mark.parametrize("lat", [48.85, -30.0])
+    def test_the_solar_day_period_at_the_edges_of_the_rotation(self, lat):
+        still = foucault.foucault(67.0, lat, 3.35, omega_rad_s=0.0, duration_s=3600.0)
+        assert math.isinf(still.precession_period_solar_day_h)
+        fast = foucault.foucault(1.0, lat, 0.1, 10.0, 9.8, 1.0)
+        # 24 h scaled by Ω_E/ω, divided by |sin λ| (the plane's period in the planet's solar days' hours)
+        want = 24.0 * OMEGA_EARTH / 1.0 / abs(math.sin(math.radians(lat)))
+        assert fast.precession_period_solar_day_h == pytest.approx(want, rel=1e-14)
+        both = foucault.foucault(np.array([67.0, 1.0]), lat, np.array([3.35, 0.1]), 10.0, 9.8, np.array([0.0, 1.0]))
+        assert math.isinf(both.precession_period_solar_day_h[0])
+        assert both.precession_period_solar_day_h[1] == pytest.approx(want, rel=1e-14)
