@@ -443,6 +443,12 @@ def test_pint_is_loaded_without_numpy_for_a_name_outside_the_table():
     done = subprocess.run([sys.executable, "-c", PINT_PROBE], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.split() == ["['pint']", "30.48"]
+    # Called here too, in this process (pint already loaded: it is returned as it is), so that
+    # mutmut, which picks a function's tests from the calls it saw, picks this test for
+    # `_import_pint_without_arrays`: only the fresh process above can tell its mutants apart
+    # (run 4's survivors 1-4; the probe inherits the mutant switched on).
+    parsing.unit_registry()
+    assert parsing._import_pint_without_arrays() is sys.modules["pint"]
 
 
 def test_the_regenerated_table_reads_units_txt_as_it_is_now(monkeypatch, tmp_path):

@@ -500,3 +500,65 @@ class TestSphereNearlyCircularShots:
         # 7 920 m/s > √(g₀ r): the orbit's periapsis is the start itself, 10 m up.
         down = sphere.landing((0.0, 0.0, 10.0), (7920.0, 0.0, 0.0), 30.0, 9.80665, 0.0)
         assert down.status == sphere.NEVER and math.isnan(down.time_s)
+
+
+def bracketed_earth(lat_deg, g, omega, radius):
+    """reference_sphere.earth's site for planets spinning close to break-up: g₀ solved in one
+    unknown on its bracket, (g|cos λ|/(g₀ − k))² + (g sin λ/g₀)² = 1 for g₀ in (k + g|cos λ|, g + k)
+    (decreasing there: one root), ψ from the two components. (reference_sphere.earth's
+    two-unknown findroot starts at g₀ ≈ g + k cos²λ and, at k/g₀ ≈ 0.8, converges to the other
+    solution, g₀ < k: at 60° on the planet below, ψ = 112° instead of 18°.)"""
+    with mpmath.workdps(40):
+        lam = mpmath.radians(mpmath.mpf(lat_deg))
+        g_, k = mpmath.mpf(g), mpmath.mpf(omega) ** 2 * mpmath.mpf(radius)
+        gc, gs = g_ * abs(mpmath.cos(lam)), g_ * mpmath.sin(lam)
+        g0 = mpmath.findroot(lambda x: (gc / (x - k)) ** 2 + (gs / x) ** 2 - 1, (k + gc, g_ + k), solver="anderson")
+        psi = mpmath.atan2(gs / g0, g_ * mpmath.cos(lam) / (g0 - k))
+        eps, gm = float(lam - psi), float(g0 * mpmath.mpf(radius) ** 2)
+    c, s = math.cos(math.radians(lat_deg)), math.sin(math.radians(lat_deg))
+    return ref.Earth(g, omega, radius, gm, eps, np.array([-c, 0.0, s]),
+                     radius * np.array([math.sin(eps), 0.0, math.cos(eps)]))
+
+
+class TestSphereGroundSheets:
+    """Where the ground is, on a planet spinning near break-up (R = 500 km, ω = 3e-3 rad/s,
+    k = ω²R = 4.5 m/s²). The level surface through the site F has two sheets: on a planet
+    with Φ_F below the potential at the saddle radius r_s = (GM/ω²)^(1/3) (closed: here at
+    30°, g = 1 m/s²) the ground inside r_s and another sheet outside it; above it (open: at
+    ±60°, g = 2 m/s², k/g₀ = 0.81) one sheet each side of the equator plane, F's the
+    ground. Landings anywhere on F's sheet (a hop, 300 km flights whichever way, one that
+    lands 300 km above F's horizon, the south as the north) are the DOP853 flight's to
+    1e-11, for floats and arrays (kills `accept` 15, 17, 19, 20, 21, 33); a shot that first
+    meets the outer sheet beyond r_s has not landed (NOT_GUARANTEED, kills 30, 32)."""
+
+    OPEN = [(60.0, (-0.412, -1.121, 1.074)), (60.0, (389.524, -1104.586, 700.948)),
+            (60.0, (-1686.995, -269.826, 430.867)), (60.0, (88.501, 15.109, 1218.479)),
+            (-60.0, (1311.75, -919.32, 706.091)), (-60.0, (-184.346, -286.981, 1098.0))]
+
+    @pytest.mark.parametrize("lat, velocity", OPEN)
+    def test_a_landing_anywhere_on_the_sites_sheet(self, monkeypatch, lat, velocity):
+        monkeypatch.setattr(ref, "earth", bracketed_earth)
+        problem = sphere._Inputs((0.0, 0.0, 0.0), velocity, lat, 2.0, 3e-3, 5e5).problem()
+        assert not problem.phi_f < problem.phi_saddle  # open: the ground does not reach the equator plane
+        flight = ref.fly([0.0, 0.0, 0.0], list(velocity), lat, 2.0, 3e-3, radius=5e5)
+        want_t, want_r = flight.landing.time, flight.landing.position
+        pair = tuple(np.array([v, 0.5 * v]) for v in velocity)
+        for down in (sphere.landing((0.0, 0.0, 0.0), velocity, lat, 2.0, 3e-3, 5e5),
+                     sphere.landing((0.0, 0.0, 0.0), pair, lat, 2.0, 3e-3, 5e5)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(want_t, rel=1e-11)
+            r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert np.max(np.abs(r - want_r)) <= 1e-11 * np.linalg.norm(want_r) + 1e-15
+
+    @pytest.mark.parametrize("vz", [500.0, 800.0])
+    def test_a_shot_that_meets_the_outer_sheet_first_has_not_landed(self, monkeypatch, vz):
+        monkeypatch.setattr(ref, "earth", bracketed_earth)
+        flight = ref.fly([0.0, 0.0, 0.0], [0.0, 0.0, vz], 30.0, 1.0, 3e-3, radius=5e5)
+        e = flight.earth
+        saddle = (e.gm / e.omega ** 2) ** (1.0 / 3.0)
+        # the flight's first zero of the level height lies beyond the saddle radius: not the ground
+        assert np.linalg.norm(e.r_c + flight.landing.position) > 1.05 * saddle
+        one = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, vz), 30.0, 1.0, 3e-3, 5e5)
+        assert one.status == sphere.NOT_GUARANTEED and math.isnan(one.time_s)
+        both = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([vz, 10.0])), 30.0, 1.0, 3e-3, 5e5)
+        assert list(both.status) == [sphere.NOT_GUARANTEED, sphere.LANDED] and math.isnan(both.time_s[0])
