@@ -562,3 +562,53 @@ class TestSphereGroundSheets:
         assert one.status == sphere.NOT_GUARANTEED and math.isnan(one.time_s)
         both = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([vz, 10.0])), 30.0, 1.0, 3e-3, 5e5)
         assert list(both.status) == [sphere.NOT_GUARANTEED, sphere.LANDED] and math.isnan(both.time_s[0])
+
+
+class TestSphereRecedingEscapeThatLands:
+    """The search's shortcut "an unbound orbit moving away from the centre, once every point
+    at its distance is above the ground, never lands" must not fire while the ground is still
+    within reach: a shot at 11.3 km/s (unbound) from 1 m up, aimed toward the equator and
+    below the horizon by half the plumb line's tilt ε, moves away from the centre (ṙ > 0) yet
+    meets the ground 0.11 s later, where the level surface has risen toward the bulge. The
+    DOP853 flight's landing, in both hemispheres and for arrays (kills `never` 14, 16, 17,
+    18: the potential bound at that distance made too high, its centrifugal part dropped)."""
+
+    @pytest.mark.parametrize("lat", [45.0, -45.0, 20.0])
+    def test_it_lands_while_receding(self, lat):
+        e = ref.earth(lat, 9.80665, 7.292115e-5, 6.371e6)
+        speed = 11300.0
+        velocity = (math.copysign(speed, lat), 0.0, -0.5 * speed * abs(e.eps))  # toward the equator
+        problem = sphere._Inputs((0.0, 0.0, 1.0), velocity, lat, 9.80665, 7.292115e-5, 6.371e6).problem()
+        assert problem.energy > 0 and problem.sigma > 0  # unbound, receding from the centre
+        flight = ref.fly([0.0, 0.0, 1.0], list(velocity), lat, 9.80665, 7.292115e-5)
+        pair = tuple(np.array([v, v]) for v in velocity[:2]) + (np.array([velocity[2], 0.0]),)
+        for down in (sphere.landing((0.0, 0.0, 1.0), velocity, lat), sphere.landing((0.0, 0.0, 1.0), pair, lat)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-12)
+            r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert np.max(np.abs(r - flight.landing.position)) <= 1e-11 * np.linalg.norm(flight.landing.position)
+
+
+class TestSphereApexLanesFinishingApart:
+    """Apexes of three shots on the planet near break-up (open ground, ±60°, mirror images) in one array:
+    the two slower ones at the DOP853 flight's apex, the fastest lands (113 s) before its
+    vertical velocity turns, so it has none (NEVER) — lane by lane what each shot gives alone,
+    while the lanes already finished take steps of zero (kills `advance_29`: a step of zero
+    taken as an overshoot, pulled back by 0/0)."""
+
+    @pytest.mark.parametrize("lat", [60.0, -60.0])
+    def test_each_lane_as_alone(self, monkeypatch, lat):
+        monkeypatch.setattr(ref, "earth", bracketed_earth)
+        base = np.array((math.copysign(389.524, lat), -1104.586, 700.948))  # the south's mirror image
+        factors = np.array([1.0, 0.5, 2.0])
+        together = sphere.apex((0.0, 0.0, 0.0), tuple(base[i] * factors for i in range(3)), lat, 2.0, 3e-3, 5e5)
+        for k, factor in enumerate(factors):
+            velocity = tuple(float(v) for v in factor * base)
+            flight = ref.fly([0.0, 0.0, 0.0], list(velocity), lat, 2.0, 3e-3, radius=5e5)
+            alone = sphere.apex((0.0, 0.0, 0.0), velocity, lat, 2.0, 3e-3, 5e5)
+            for status, t in ((alone.status, alone.time_s), (together.status[k], together.time_s[k])):
+                if flight.apex is None:  # lands first
+                    assert status == sphere.NEVER and math.isnan(t)
+                else:
+                    assert status == sphere.FOUND and t == pytest.approx(flight.apex.time, rel=1e-12)
+        assert together.status[2] == sphere.NEVER  # the 2× shot has no apex above the ground
