@@ -619,3 +619,27 @@ class TestFoucaultDefaultsAndSolarDay:
         both = foucault.foucault(np.array([67.0, 1.0]), lat, np.array([3.35, 0.1]), 10.0, 9.8, np.array([0.0, 1.0]))
         assert math.isinf(both.precession_period_solar_day_h[0])
         assert both.precession_period_solar_day_h[1] == pytest.approx(want, rel=1e-14)
+
+
+class TestFoucaultTinySwingAiry:
+    """Airy's term of a tiny swing, where F is taken from its series (m below 1e-17): the
+    rate −F h/L² against mpmath's K(m) and E(m) at 80 digits, F = (m + S − 2mS)/(4m(1 − m)),
+    S = 1 − E/K (kills `amplitude_functions_77`: F's limit 3/8 made 11/8; the test of the
+    underflowing swings above only bounds the term)."""
+
+    @pytest.mark.parametrize("x0", [1e-9, 3e-7])
+    def test_the_airy_rate(self, x0):
+        length, lat = 67.0, 48.85
+        with mpmath.workdps(80):
+            theta0 = mpmath.asin(mpmath.mpf(x0) / length)
+            m = mpmath.sin(theta0 / 2) ** 2
+            s_ke = 1 - mpmath.ellipe(m) / mpmath.ellipk(m)
+            f = (m + s_ke - 2 * m * s_ke) / (4 * m * (1 - m))
+            lam = mpmath.radians(mpmath.mpf(lat))
+            wz, wh = OMEGA_EARTH * mpmath.sin(lam), OMEGA_EARTH * mpmath.cos(lam)
+            tilt = theta0 - mpmath.sin(theta0) * mpmath.cos(theta0)
+            h = wz * mpmath.mpf(x0) ** 2 + wh * length ** 2 * tilt
+            want = float(-f * h / length ** 2 * 180 / mpmath.pi * 3600)
+            assert m < 1e-17
+        for r in (foucault.foucault(length, lat, x0), foucault.foucault(length, lat, np.array([x0, 3.35]))):
+            assert float(np.ravel(r.airy_rate_deg_h)[0]) == pytest.approx(want, rel=1e-12)
