@@ -615,10 +615,10 @@ class TestFoucaultDefaultsAndSolarDay:
         fast = foucault.foucault(1.0, lat, 0.1, 10.0, 9.8, 1.0)
         # 24 h scaled by Ω_E/ω, divided by |sin λ| (the plane's period in the planet's solar days' hours)
         want = 24.0 * OMEGA_EARTH / 1.0 / abs(math.sin(math.radians(lat)))
-        assert fast.precession_period_solar_day_h == pytest.approx(want, rel=1e-14)
+        assert fast.precession_period_solar_day_h == pytest.approx(want, rel=1e-14, abs=0)
         both = foucault.foucault(np.array([67.0, 1.0]), lat, np.array([3.35, 0.1]), 10.0, 9.8, np.array([0.0, 1.0]))
         assert math.isinf(both.precession_period_solar_day_h[0])
-        assert both.precession_period_solar_day_h[1] == pytest.approx(want, rel=1e-14)
+        assert both.precession_period_solar_day_h[1] == pytest.approx(want, rel=1e-14, abs=0)
 
 
 class TestFoucaultTinySwingAiry:
@@ -642,4 +642,4 @@ class TestFoucaultTinySwingAiry:
             want = float(-f * h / length ** 2 * 180 / mpmath.pi * 3600)
             assert m < 1e-17
         for r in (foucault.foucault(length, lat, x0), foucault.foucault(length, lat, np.array([x0, 3.35]))):
-            assert float(np.ravel(r.airy_rate_deg_h)[0]) == pytest.approx(want, rel=1e-12)
+            assert float(np.ravel(r.airy_rate_deg_h)[0]) == pytest.approx(want, rel=1e-12, abs=0)

@@ -584,7 +584,7 @@ class TestSphereRecedingEscapeThatLands:
         pair = tuple(np.array([v, v]) for v in velocity[:2]) + (np.array([velocity[2], 0.0]),)
         for down in (sphere.landing((0.0, 0.0, 1.0), velocity, lat), sphere.landing((0.0, 0.0, 1.0), pair, lat)):
             assert int(np.ravel(down.status)[0]) == sphere.LANDED
-            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-12)
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-12, abs=0)
             r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
             assert np.max(np.abs(r - flight.landing.position)) <= 1e-11 * np.linalg.norm(flight.landing.position)
 
