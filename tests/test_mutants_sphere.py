@@ -612,3 +612,25 @@ class TestSphereApexLanesFinishingApart:
                 else:
                     assert status == sphere.FOUND and t == pytest.approx(flight.apex.time, rel=1e-12)
         assert together.status[2] == sphere.NEVER  # the 2× shot has no apex above the ground
+
+
+class TestSphereApexBeyondTheSaddle:
+    """Shots whose level height ζ first returns to zero before their vertical velocity turns
+    (the DOP853 flight: no top before its first zero of ζ): twice the escape speed up from the
+    equator, and 1 km/s up on the planet near break-up (closed at 30°): no apex (NEVER, "the
+    ground comes first"), for floats and arrays. Their searches end with steps far below χ's
+    own size, where the pull-back must still beat χ's rounding (kills `advance_38`: the margin
+    made 1e-9 − 8 EPS |χ|/Δχ, which turns negative there and never pulls back enough)."""
+
+    @pytest.mark.parametrize("vz, lat, g, w, radius", [
+        (21600.0, 0.0, 9.80665, 7.292115e-5, 6.371e6),
+        (1000.0, 30.0, 1.0, 3e-3, 5e5),
+    ])
+    def test_no_top_before_the_level_height_returns_to_zero(self, monkeypatch, vz, lat, g, w, radius):
+        monkeypatch.setattr(ref, "earth", bracketed_earth)
+        flight = ref.fly([0.0, 0.0, 0.0], [0.0, 0.0, vz], lat, g, w, radius=radius, t_max=3e5)
+        assert flight.landing is not None and flight.apex is None
+        one = sphere.apex((0.0, 0.0, 0.0), (0.0, 0.0, vz), lat, g, w, radius)
+        assert one.status == sphere.NEVER and math.isnan(one.time_s)
+        many = sphere.apex((0.0, 0.0, 0.0), (0.0, 0.0, np.array([0.5 * vz, vz])), lat, g, w, radius)
+        assert many.status[1] == sphere.NEVER and math.isnan(many.time_s[1])
