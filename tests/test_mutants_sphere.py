@@ -634,3 +634,58 @@ class TestSphereApexBeyondTheSaddle:
         assert one.status == sphere.NEVER and math.isnan(one.time_s)
         many = sphere.apex((0.0, 0.0, 0.0), (0.0, 0.0, np.array([0.5 * vz, vz])), lat, g, w, radius)
         assert many.status[1] == sphere.NEVER and math.isnan(many.time_s[1])
+
+
+class TestSphereOutsideOkArrays:
+    """``outside_ok=True``: starts below the level ground become the status OUTSIDE (values NaN,
+    three of them for the position, floats like the others, the status as compact as every
+    other status array), the others are solved as without it — also when none is outside —, and
+    a start not moving up still has no apex, named by its index in the caller's 2-D shape
+    (kills `_solve_part` 20, 39, 41–46, 54, 62, 65)."""
+
+    def test_all_above_the_ground_is_solved_as_without_it(self):
+        z, vz = np.array([10.0, 0.0, 3.0]), np.array([5.0, 2.0, 0.5])
+        for solve in (sphere.landing, sphere.apex):
+            plain = solve((0.0, 0.0, z), (1.0, 0.0, vz), 45.0)
+            ok = solve((0.0, 0.0, z), (1.0, 0.0, vz), 45.0, outside_ok=True)
+            assert ok.status.dtype == plain.status.dtype == np.int8
+            assert np.array_equal(ok.status, plain.status) and np.array_equal(ok.time_s, plain.time_s)
+            for i in range(3):
+                assert np.array_equal(ok.position_m[i], plain.position_m[i])
+            flight = ref.fly([0.0, 0.0, 10.0], [1.0, 0.0, 5.0], 45.0, 9.80665, 7.292115e-5)
+            want = flight.landing.time if solve is sphere.landing else flight.apex.time
+            assert ok.time_s[0] == pytest.approx(want, rel=1e-10, abs=0)
+
+    def test_outside_starts_are_nan_floats_and_a_compact_status(self):
+        for solve in (sphere.landing, sphere.apex):
+            mixed = solve((0.0, 0.0, np.array([10.0, -5.0, 2.0])), (1.0, 0.0, 5.0), 45.0, outside_ok=True)
+            assert list(mixed.status) == [sphere.FOUND, sphere.OUTSIDE, sphere.FOUND]
+            assert mixed.status.dtype == np.int8
+            assert len(mixed.position_m) == 3
+            for p in (mixed.time_s, *mixed.position_m):
+                assert p.dtype == np.float64 and math.isnan(p[1]) and not math.isnan(p[0])
+            one = solve((0.0, 0.0, -5.0), (1.0, 0.0, 5.0), 45.0, outside_ok=True)
+            assert one.status == sphere.OUTSIDE and math.isnan(one.time_s)
+            assert len(one.position_m) == 3 and all(math.isnan(v) for v in one.position_m)
+
+    def test_a_start_not_moving_up_is_named_in_the_callers_shape(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, np.array([[5.0, 0.5], [-1.0, 2.0]])), 45.0, outside_ok=True)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == -1.0 and info.value.index == (1, 0)
+
+
+class TestSphereSlowStartsNearTheGround:
+    """A start on the ground moving up at half a metre a second, and one half a metre above it,
+    alone and side by side in an array (where the array's shortcut "every start is above the
+    ground" does not apply): each lands where its DOP853 flight lands (kills `_start_ok` 9, 15:
+    heights up to 1 m or upward speeds up to 1 m/s taken for starts on or into the ground)."""
+
+    def test_they_land(self):
+        starts = [((0.0, 0.0, 0.0), (0.3, 0.0, 0.5)), ((0.0, 0.0, 0.5), (0.3, 0.0, 0.0))]
+        together = sphere.landing((0.0, 0.0, np.array([0.0, 0.5])), (0.3, 0.0, np.array([0.5, 0.0])), 45.0)
+        for k, (r0, v0) in enumerate(starts):
+            flight = ref.fly(list(r0), list(v0), 45.0, 9.80665, 7.292115e-5)
+            alone = sphere.landing(r0, v0, 45.0)
+            for status, t in ((alone.status, alone.time_s), (together.status[k], together.time_s[k])):
+                assert status == sphere.LANDED
+                assert t == pytest.approx(flight.landing.time, rel=1e-12, abs=0)
