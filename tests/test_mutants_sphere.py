@@ -689,3 +689,20 @@ class TestSphereSlowStartsNearTheGround:
             for status, t in ((alone.status, alone.time_s), (together.status[k], together.time_s[k])):
                 assert status == sphere.LANDED
                 assert t == pytest.approx(flight.landing.time, rel=1e-12, abs=0)
+
+
+class TestSphereEscapes:
+    """Shots above the escape speed √(2GM/R) = 11.18 km/s straight up, on the Earth without
+    rotation and from its pole: they never come back (NEVER, at once, not after 2 000 steps of
+    a search that cannot end), for floats and arrays. Without rotation there is no saddle
+    radius (r_s = ∞): only the bound on Φ at the body's distance can decide it (kills `never`
+    15, 19, 20, 25, 30: that bound made useless, or divided by ω = 0)."""
+
+    @pytest.mark.parametrize("speed, lat, w", [(12000.0, 0.0, 0.0), (12000.0, 45.0, 0.0), (11500.0, 90.0, 7.292115e-5)])
+    def test_they_never_land(self, speed, lat, w):
+        e = ref.earth(lat, 9.80665, w, 6.371e6)
+        assert speed > math.sqrt(2.0 * e.gm / 6.371e6)
+        one = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, speed), lat, 9.80665, w)
+        assert one.status == sphere.NEVER and math.isnan(one.time_s)
+        both = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([speed, 50.0])), lat, 9.80665, w)
+        assert list(both.status) == [sphere.NEVER, sphere.LANDED]
