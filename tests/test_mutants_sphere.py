@@ -706,3 +706,30 @@ class TestSphereEscapes:
         assert one.status == sphere.NEVER and math.isnan(one.time_s)
         both = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([speed, 50.0])), lat, 9.80665, w)
         assert list(both.status) == [sphere.NEVER, sphere.LANDED]
+
+
+class TestSphereBroadcastSites:
+    """Site arrays broadcast against each other and against the start as NumPy does: a 2-D
+    array of latitudes, and a row of three latitudes against a 2 × 3 array of heights, give
+    each case what it gives alone, in the broadcast shape (kills `_Inputs.__init__` 51, 52, 53,
+    55: latitudes left unflattened beside flattened starts)."""
+
+    def test_latitudes_in_two_dimensions(self):
+        lat = np.array([[45.0, -30.0], [0.0, 80.0]])
+        down = sphere.landing((0.0, 0.0, 10.0), (1.0, 2.0, 3.0), lat)
+        assert down.time_s.shape == (2, 2)
+        for idx in np.ndindex(2, 2):
+            alone = sphere.landing((0.0, 0.0, 10.0), (1.0, 2.0, 3.0), float(lat[idx]))
+            assert down.time_s[idx] == pytest.approx(alone.time_s, rel=1e-14, abs=0)
+        flight = ref.fly([0.0, 0.0, 10.0], [1.0, 2.0, 3.0], -30.0, 9.80665, 7.292115e-5)
+        assert down.time_s[0, 1] == pytest.approx(flight.landing.time, rel=1e-12, abs=0)
+
+    def test_a_row_of_latitudes_against_a_grid_of_heights(self):
+        z = np.array([[10.0, 20.0, 30.0], [5.0, 6.0, 7.0]])
+        lat = np.array([45.0, -30.0, 0.0])
+        down = sphere.landing((0.0, 0.0, z), (1.0, 2.0, 3.0), lat)
+        assert down.time_s.shape == (2, 3) and down.position_m[1].shape == (2, 3)
+        for i, j in np.ndindex(2, 3):
+            alone = sphere.landing((0.0, 0.0, float(z[i, j])), (1.0, 2.0, 3.0), float(lat[j]))
+            assert down.time_s[i, j] == pytest.approx(alone.time_s, rel=1e-14, abs=0)
+            assert down.position_m[1][i, j] == pytest.approx(alone.position_m[1], rel=1e-13, abs=1e-15)
