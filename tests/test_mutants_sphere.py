@@ -733,3 +733,19 @@ class TestSphereBroadcastSites:
             alone = sphere.landing((0.0, 0.0, float(z[i, j])), (1.0, 2.0, 3.0), float(lat[j]))
             assert down.time_s[i, j] == pytest.approx(alone.time_s, rel=1e-14, abs=0)
             assert down.position_m[1][i, j] == pytest.approx(alone.position_m[1], rel=1e-13, abs=1e-15)
+
+
+class TestSphereRotationRefusedInAnArray:
+    """A landing asked for an array of sites, one of them spinning past break-up (the pole, where
+    k = ω²R = 4.5 m/s² exceeds g₀ = g = 3.7 m/s²): the refusal names that case's index in the
+    caller's shape, also when the array is solved in one piece (kills `_Inputs.problem_40`:
+    the index shifted by one)."""
+
+    def test_the_first_too_fast_site_is_named(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, 10.0), (0.0, 0.0, 0.0), np.array([0.0, 90.0, 90.0]), 3.7, 3e-3, 5e5)
+        assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
+        assert info.value.index == (1,) and info.value.value == (3e-3, 5e5, 3.7, 90.0)
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, 1.0), np.array([[0.0, 10.0], [90.0, 0.0]]), 3.7, 3e-3, 5e5)
+        assert info.value.index == (1, 0)
