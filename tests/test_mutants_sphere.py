@@ -696,7 +696,8 @@ class TestSphereEscapes:
     rotation and from its pole: they never come back (NEVER, at once, not after 2 000 steps of
     a search that cannot end), for floats and arrays. Without rotation there is no saddle
     radius (r_s = ∞): only the bound on Φ at the body's distance can decide it (kills `never`
-    15, 19, 20, 25, 30: that bound made useless, or divided by ω = 0)."""
+    15, 19, 20, 25, 30: that bound made useless, or divided by ω = 0), and a shot barely
+    above the escape speed is unbound too."""
 
     @pytest.mark.parametrize("speed, lat, w", [(12000.0, 0.0, 0.0), (12000.0, 45.0, 0.0), (11500.0, 90.0, 7.292115e-5)])
     def test_they_never_land(self, speed, lat, w):
@@ -706,6 +707,14 @@ class TestSphereEscapes:
         assert one.status == sphere.NEVER and math.isnan(one.time_s)
         both = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([speed, 50.0])), lat, 9.80665, w)
         assert list(both.status) == [sphere.NEVER, sphere.LANDED]
+
+    def test_a_shot_a_hair_above_the_escape_speed_never_lands(self):
+        # 3e-5 m/s above √(2gR) at a pole without rotation (GM = gR² there): an orbital energy of
+        # 0.34 J/kg, unbound; it recedes for ever (kills `never_37`: unbound only from 1 J/kg).
+        speed = math.sqrt(2.0 * 9.80665 * 6.371e6) + 3e-5
+        for vz in (speed, np.array([speed])):
+            down = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, vz), 90.0, 9.80665, 0.0)
+            assert int(np.ravel(down.status)[0]) == sphere.NEVER
 
 
 class TestSphereBroadcastSites:
