@@ -758,3 +758,26 @@ class TestSphereRotationRefusedInAnArray:
         with pytest.raises(InvalidInput) as info:
             sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, 1.0), np.array([[0.0, 10.0], [90.0, 0.0]]), 3.7, 3e-3, 5e5)
         assert info.value.index == (1, 0)
+
+
+class TestSphereLongOrbitAndFastApex:
+    """A 10.8 km/s shot straight up from the equator comes down 28 hours later (apogee near
+    47 000 km, inside the outer sheet of the level surface), and the quarter-hour shot from
+    the pole tops out after 104 s: the landing to 1e-10 (time) and 1e-9 (position) of the
+    DOP853 flight over those 28 hours (they agree to 5e-12 and 3e-11), the apex to 1e-12
+    (they agree to 4e-16). The radial speed d̂·v enters ζ'' and the apex's jerk (kills
+    `_derivatives` 162, 174: a wrong sign, or r_z for r_y, in it)."""
+
+    def test_the_28_hour_orbit_lands_where_it_flies(self):
+        flight = ref.fly([0.0, 0.0, 0.0], [0.0, 0.0, 10800.0], 0.0, 9.80665, 7.292115e-5)
+        for down in (sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, 10800.0), 0.0),
+                     sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([10800.0, 10.0])), 0.0)):
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-10, abs=0)
+            r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert np.max(np.abs(r - flight.landing.position)) <= 1e-9 * np.linalg.norm(flight.landing.position)
+
+    def test_the_fast_shots_apex(self):
+        flight = ref.fly([0.0, 0.0, 10.0], [0.0, 7000.0, 1000.0], 90.0, 9.80665, 7.292115e-5)
+        for top in (sphere.apex((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), 90.0),
+                    sphere.apex((0.0, 0.0, 10.0), (0.0, np.array([7000.0, 10.0]), 1000.0), 90.0)):
+            assert float(np.ravel(top.time_s)[0]) == pytest.approx(flight.apex.time, rel=1e-12, abs=0)
