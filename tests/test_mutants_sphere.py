@@ -781,3 +781,26 @@ class TestSphereLongOrbitAndFastApex:
         for top in (sphere.apex((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), 90.0),
                     sphere.apex((0.0, 0.0, 10.0), (0.0, np.array([7000.0, 10.0]), 1000.0), 90.0)):
             assert float(np.ravel(top.time_s)[0]) == pytest.approx(flight.apex.time, rel=1e-12, abs=0)
+
+
+class TestSphereSteepFastThrows:
+    """Steep throws at 5–7.9 km/s, with and without rotation: their Kepler orbits' periapses lie
+    deep inside the planet, so the shortcut "the periapsis clears the ground: it never lands"
+    must not fire, and each lands where its DOP853 flight lands (to 1e-11; they agree to 3e-12).
+    The periapsis h²/(GM(1 + e)) needs h² = ρ₀²|v|² − (d·v)², which only a steep throw makes
+    differ from ρ₀²|v|² (kills `_derive_398`, `h²` with + (d·v)², and its kin in the
+    eccentricity if the re-check says so)."""
+
+    @pytest.mark.parametrize("speed, elevation, w", [(7000.0, 45.0, 7.292115e-5), (7800.0, 20.0, 7.292115e-5),
+                                                     (7880.0, 20.0, 0.0), (5000.0, 45.0, 0.0)])
+    def test_it_lands(self, speed, elevation, w):
+        el = math.radians(elevation)
+        velocity = (0.0, speed * math.cos(el), speed * math.sin(el))
+        flight = ref.fly([0.0, 0.0, 10.0], list(velocity), 30.0, 9.80665, w)
+        pair = (0.0, np.array([velocity[1], 10.0]), np.array([velocity[2], 10.0]))
+        for down in (sphere.landing((0.0, 0.0, 10.0), velocity, 30.0, 9.80665, w),
+                     sphere.landing((0.0, 0.0, 10.0), pair, 30.0, 9.80665, w)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-11, abs=0)
+            r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert np.max(np.abs(r - flight.landing.position)) <= 1e-10 * np.linalg.norm(flight.landing.position)
