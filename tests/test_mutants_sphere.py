@@ -804,3 +804,15 @@ class TestSphereSteepFastThrows:
             assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-11, abs=0)
             r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
             assert np.max(np.abs(r - flight.landing.position)) <= 1e-10 * np.linalg.norm(flight.landing.position)
+
+    def test_a_grazing_shot_below_orbital_speed_lands_after_most_of_an_orbit(self):
+        # 7.8 km/s, 1° up, on the turning Earth: 88 minutes of flight (DOP853 agrees to 3e-11);
+        # its periapsis h²/(GM(1 + e)) needs the eccentricity √(1 + 2Eh²/(GM)²) (kills
+        # `_derive` 411, 414, 415: 2Eh²·(GM)², 3Eh², 2Eh²/1 there).
+        el = math.radians(1.0)
+        velocity = (0.0, 7800.0 * math.cos(el), 7800.0 * math.sin(el))
+        flight = ref.fly([0.0, 0.0, 10.0], list(velocity), 30.0, 9.80665, 7.292115e-5, t_max=8000.0)
+        for down in (sphere.landing((0.0, 0.0, 10.0), velocity, 30.0),
+                     sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([velocity[1], 10.0]), velocity[2]), 30.0)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-9, abs=0)
