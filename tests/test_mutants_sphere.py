@@ -816,3 +816,19 @@ class TestSphereSteepFastThrows:
                      sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([velocity[1], 10.0]), velocity[2]), 30.0)):
             assert int(np.ravel(down.status)[0]) == sphere.LANDED
             assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-9, abs=0)
+
+
+class TestSphereOrbitAboveTheEquator:
+    """7.95 km/s due east from 10 m above the equator of the turning Earth: 8.4 km/s in the
+    inertial frame, above the circular speed, so the orbit's periapsis is the start itself and,
+    in the equator plane, the ground (a circle there) is never reached — DOP853 flies it for
+    20 000 s without a landing. The periapsis shortcut says so at once: NEVER, floats and arrays
+    (kills `_derive_447`: the potential at the periapsis lowered by ω²p², which hides that)."""
+
+    def test_it_never_lands(self):
+        flight = ref.fly([0.0, 0.0, 10.0], [0.0, 7950.0, 0.0], 0.0, 9.80665, 7.292115e-5, t_max=20000.0)
+        assert flight.landing is None
+        one = sphere.landing((0.0, 0.0, 10.0), (0.0, 7950.0, 0.0), 0.0)
+        assert one.status == sphere.NEVER and math.isnan(one.time_s)
+        both = sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([7950.0, 10.0]), 0.0), 0.0)
+        assert list(both.status) == [sphere.NEVER, sphere.LANDED]
