@@ -500,3 +500,335 @@ class TestSphereNearlyCircularShots:
         # 7 920 m/s > √(g₀ r): the orbit's periapsis is the start itself, 10 m up.
         down = sphere.landing((0.0, 0.0, 10.0), (7920.0, 0.0, 0.0), 30.0, 9.80665, 0.0)
         assert down.status == sphere.NEVER and math.isnan(down.time_s)
+
+
+def bracketed_earth(lat_deg, g, omega, radius):
+    """reference_sphere.earth's site for planets spinning close to break-up: g₀ solved in one
+    unknown on its bracket, (g|cos λ|/(g₀ − k))² + (g sin λ/g₀)² = 1 for g₀ in (k + g|cos λ|, g + k)
+    (decreasing there: one root), ψ from the two components. (reference_sphere.earth's
+    two-unknown findroot starts at g₀ ≈ g + k cos²λ and, at k/g₀ ≈ 0.8, converges to the other
+    solution, g₀ < k: at 60° on the planet below, ψ = 112° instead of 18°.)"""
+    with mpmath.workdps(40):
+        lam = mpmath.radians(mpmath.mpf(lat_deg))
+        g_, k = mpmath.mpf(g), mpmath.mpf(omega) ** 2 * mpmath.mpf(radius)
+        gc, gs = g_ * abs(mpmath.cos(lam)), g_ * mpmath.sin(lam)
+        g0 = mpmath.findroot(lambda x: (gc / (x - k)) ** 2 + (gs / x) ** 2 - 1, (k + gc, g_ + k), solver="anderson")
+        psi = mpmath.atan2(gs / g0, g_ * mpmath.cos(lam) / (g0 - k))
+        eps, gm = float(lam - psi), float(g0 * mpmath.mpf(radius) ** 2)
+    c, s = math.cos(math.radians(lat_deg)), math.sin(math.radians(lat_deg))
+    return ref.Earth(g, omega, radius, gm, eps, np.array([-c, 0.0, s]),
+                     radius * np.array([math.sin(eps), 0.0, math.cos(eps)]))
+
+
+class TestSphereGroundSheets:
+    """Where the ground is, on a planet spinning near break-up (R = 500 km, ω = 3e-3 rad/s,
+    k = ω²R = 4.5 m/s²). The level surface through the site F has two sheets: on a planet
+    with Φ_F below the potential at the saddle radius r_s = (GM/ω²)^(1/3) (closed: here at
+    30°, g = 1 m/s²) the ground inside r_s and another sheet outside it; above it (open: at
+    ±60°, g = 2 m/s², k/g₀ = 0.81) one sheet each side of the equator plane, F's the
+    ground. Landings anywhere on F's sheet (a hop, 300 km flights whichever way, one that
+    lands 300 km above F's horizon, the south as the north) are the DOP853 flight's to
+    1e-11, for floats and arrays (kills `accept` 15, 17, 19, 20, 21, 33); a shot that first
+    meets the outer sheet beyond r_s has not landed (NOT_GUARANTEED, kills 30, 32)."""
+
+    OPEN = [(60.0, (-0.412, -1.121, 1.074)), (60.0, (389.524, -1104.586, 700.948)),
+            (60.0, (-1686.995, -269.826, 430.867)), (60.0, (88.501, 15.109, 1218.479)),
+            (-60.0, (1311.75, -919.32, 706.091)), (-60.0, (-184.346, -286.981, 1098.0))]
+
+    @pytest.mark.parametrize("lat, velocity", OPEN)
+    def test_a_landing_anywhere_on_the_sites_sheet(self, monkeypatch, lat, velocity):
+        monkeypatch.setattr(ref, "earth", bracketed_earth)
+        problem = sphere._Inputs((0.0, 0.0, 0.0), velocity, lat, 2.0, 3e-3, 5e5).problem()
+        assert not problem.phi_f < problem.phi_saddle  # open: the ground does not reach the equator plane
+        flight = ref.fly([0.0, 0.0, 0.0], list(velocity), lat, 2.0, 3e-3, radius=5e5)
+        want_t, want_r = flight.landing.time, flight.landing.position
+        pair = tuple(np.array([v, 0.5 * v]) for v in velocity)
+        for down in (sphere.landing((0.0, 0.0, 0.0), velocity, lat, 2.0, 3e-3, 5e5),
+                     sphere.landing((0.0, 0.0, 0.0), pair, lat, 2.0, 3e-3, 5e5)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(want_t, rel=1e-11)
+            r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert np.max(np.abs(r - want_r)) <= 1e-11 * np.linalg.norm(want_r) + 1e-15
+
+    @pytest.mark.parametrize("vz", [500.0, 800.0])
+    def test_a_shot_that_meets_the_outer_sheet_first_has_not_landed(self, monkeypatch, vz):
+        monkeypatch.setattr(ref, "earth", bracketed_earth)
+        flight = ref.fly([0.0, 0.0, 0.0], [0.0, 0.0, vz], 30.0, 1.0, 3e-3, radius=5e5)
+        e = flight.earth
+        saddle = (e.gm / e.omega ** 2) ** (1.0 / 3.0)
+        # the flight's first zero of the level height lies beyond the saddle radius: not the ground
+        assert np.linalg.norm(e.r_c + flight.landing.position) > 1.05 * saddle
+        one = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, vz), 30.0, 1.0, 3e-3, 5e5)
+        assert one.status == sphere.NOT_GUARANTEED and math.isnan(one.time_s)
+        both = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([vz, 10.0])), 30.0, 1.0, 3e-3, 5e5)
+        assert list(both.status) == [sphere.NOT_GUARANTEED, sphere.LANDED] and math.isnan(both.time_s[0])
+
+
+class TestSphereRecedingEscapeThatLands:
+    """The search's shortcut "an unbound orbit moving away from the centre, once every point
+    at its distance is above the ground, never lands" must not fire while the ground is still
+    within reach: a shot at 11.3 km/s (unbound) from 1 m up, aimed toward the equator and
+    below the horizon by half the plumb line's tilt ε, moves away from the centre (ṙ > 0) yet
+    meets the ground 0.11 s later, where the level surface has risen toward the bulge. The
+    DOP853 flight's landing, in both hemispheres and for arrays (kills `never` 14, 16, 17,
+    18: the potential bound at that distance made too high, its centrifugal part dropped)."""
+
+    @pytest.mark.parametrize("lat", [45.0, -45.0, 20.0])
+    def test_it_lands_while_receding(self, lat):
+        e = ref.earth(lat, 9.80665, 7.292115e-5, 6.371e6)
+        speed = 11300.0
+        velocity = (math.copysign(speed, lat), 0.0, -0.5 * speed * abs(e.eps))  # toward the equator
+        problem = sphere._Inputs((0.0, 0.0, 1.0), velocity, lat, 9.80665, 7.292115e-5, 6.371e6).problem()
+        assert problem.energy > 0 and problem.sigma > 0  # unbound, receding from the centre
+        flight = ref.fly([0.0, 0.0, 1.0], list(velocity), lat, 9.80665, 7.292115e-5)
+        pair = tuple(np.array([v, v]) for v in velocity[:2]) + (np.array([velocity[2], 0.0]),)
+        for down in (sphere.landing((0.0, 0.0, 1.0), velocity, lat), sphere.landing((0.0, 0.0, 1.0), pair, lat)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-12, abs=0)
+            r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert np.max(np.abs(r - flight.landing.position)) <= 1e-11 * np.linalg.norm(flight.landing.position)
+
+
+class TestSphereApexLanesFinishingApart:
+    """Apexes of three shots on the planet near break-up (open ground, ±60°, mirror images) in one array:
+    the two slower ones at the DOP853 flight's apex, the fastest lands (113 s) before its
+    vertical velocity turns, so it has none (NEVER) — lane by lane what each shot gives alone,
+    while the lanes already finished take steps of zero (kills `advance_29`: a step of zero
+    taken as an overshoot, pulled back by 0/0)."""
+
+    @pytest.mark.parametrize("lat", [60.0, -60.0])
+    def test_each_lane_as_alone(self, monkeypatch, lat):
+        monkeypatch.setattr(ref, "earth", bracketed_earth)
+        base = np.array((math.copysign(389.524, lat), -1104.586, 700.948))  # the south's mirror image
+        factors = np.array([1.0, 0.5, 2.0])
+        together = sphere.apex((0.0, 0.0, 0.0), tuple(base[i] * factors for i in range(3)), lat, 2.0, 3e-3, 5e5)
+        for k, factor in enumerate(factors):
+            velocity = tuple(float(v) for v in factor * base)
+            flight = ref.fly([0.0, 0.0, 0.0], list(velocity), lat, 2.0, 3e-3, radius=5e5)
+            alone = sphere.apex((0.0, 0.0, 0.0), velocity, lat, 2.0, 3e-3, 5e5)
+            for status, t in ((alone.status, alone.time_s), (together.status[k], together.time_s[k])):
+                if flight.apex is None:  # lands first
+                    assert status == sphere.NEVER and math.isnan(t)
+                else:
+                    assert status == sphere.FOUND and t == pytest.approx(flight.apex.time, rel=1e-12)
+        assert together.status[2] == sphere.NEVER  # the 2× shot has no apex above the ground
+
+
+class TestSphereApexBeyondTheSaddle:
+    """Shots whose level height ζ first returns to zero before their vertical velocity turns
+    (the DOP853 flight: no top before its first zero of ζ): twice the escape speed up from the
+    equator, and 1 km/s up on the planet near break-up (closed at 30°): no apex (NEVER, "the
+    ground comes first"), for floats and arrays. Their searches end with steps far below χ's
+    own size, where the pull-back must still beat χ's rounding (kills `advance_38`: the margin
+    made 1e-9 − 8 EPS |χ|/Δχ, which turns negative there and never pulls back enough)."""
+
+    @pytest.mark.parametrize("vz, lat, g, w, radius", [
+        (21600.0, 0.0, 9.80665, 7.292115e-5, 6.371e6),
+        (1000.0, 30.0, 1.0, 3e-3, 5e5),
+    ])
+    def test_no_top_before_the_level_height_returns_to_zero(self, monkeypatch, vz, lat, g, w, radius):
+        monkeypatch.setattr(ref, "earth", bracketed_earth)
+        flight = ref.fly([0.0, 0.0, 0.0], [0.0, 0.0, vz], lat, g, w, radius=radius, t_max=3e5)
+        assert flight.landing is not None and flight.apex is None
+        one = sphere.apex((0.0, 0.0, 0.0), (0.0, 0.0, vz), lat, g, w, radius)
+        assert one.status == sphere.NEVER and math.isnan(one.time_s)
+        many = sphere.apex((0.0, 0.0, 0.0), (0.0, 0.0, np.array([0.5 * vz, vz])), lat, g, w, radius)
+        assert many.status[1] == sphere.NEVER and math.isnan(many.time_s[1])
+
+
+class TestSphereOutsideOkArrays:
+    """``outside_ok=True``: starts below the level ground become the status OUTSIDE (values NaN,
+    three of them for the position, floats like the others, the status as compact as every
+    other status array), the others are solved as without it — also when none is outside —, and
+    a start not moving up still has no apex, named by its index in the caller's 2-D shape
+    (kills `_solve_part` 20, 39, 41–46, 54, 62, 65)."""
+
+    def test_all_above_the_ground_is_solved_as_without_it(self):
+        z, vz = np.array([10.0, 0.0, 3.0]), np.array([5.0, 2.0, 0.5])
+        for solve in (sphere.landing, sphere.apex):
+            plain = solve((0.0, 0.0, z), (1.0, 0.0, vz), 45.0)
+            ok = solve((0.0, 0.0, z), (1.0, 0.0, vz), 45.0, outside_ok=True)
+            assert ok.status.dtype == plain.status.dtype == np.int8
+            assert np.array_equal(ok.status, plain.status) and np.array_equal(ok.time_s, plain.time_s)
+            for i in range(3):
+                assert np.array_equal(ok.position_m[i], plain.position_m[i])
+            flight = ref.fly([0.0, 0.0, 10.0], [1.0, 0.0, 5.0], 45.0, 9.80665, 7.292115e-5)
+            want = flight.landing.time if solve is sphere.landing else flight.apex.time
+            assert ok.time_s[0] == pytest.approx(want, rel=1e-10, abs=0)
+
+    def test_outside_starts_are_nan_floats_and_a_compact_status(self):
+        for solve in (sphere.landing, sphere.apex):
+            mixed = solve((0.0, 0.0, np.array([10.0, -5.0, 2.0])), (1.0, 0.0, 5.0), 45.0, outside_ok=True)
+            assert list(mixed.status) == [sphere.FOUND, sphere.OUTSIDE, sphere.FOUND]
+            assert mixed.status.dtype == np.int8
+            assert len(mixed.position_m) == 3
+            for p in (mixed.time_s, *mixed.position_m):
+                assert p.dtype == np.float64 and math.isnan(p[1]) and not math.isnan(p[0])
+            one = solve((0.0, 0.0, -5.0), (1.0, 0.0, 5.0), 45.0, outside_ok=True)
+            assert one.status == sphere.OUTSIDE and math.isnan(one.time_s)
+            assert len(one.position_m) == 3 and all(math.isnan(v) for v in one.position_m)
+
+    def test_a_start_not_moving_up_is_named_in_the_callers_shape(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (1.0, 0.0, np.array([[5.0, 0.5], [-1.0, 2.0]])), 45.0, outside_ok=True)
+        assert info.value.parameter == "velocity_m_s" and info.value.value == -1.0 and info.value.index == (1, 0)
+
+
+class TestSphereSlowStartsNearTheGround:
+    """A start on the ground moving up at half a metre a second, and one half a metre above it,
+    alone and side by side in an array (where the array's shortcut "every start is above the
+    ground" does not apply): each lands where its DOP853 flight lands (kills `_start_ok` 9, 15:
+    heights up to 1 m or upward speeds up to 1 m/s taken for starts on or into the ground)."""
+
+    def test_they_land(self):
+        starts = [((0.0, 0.0, 0.0), (0.3, 0.0, 0.5)), ((0.0, 0.0, 0.5), (0.3, 0.0, 0.0))]
+        together = sphere.landing((0.0, 0.0, np.array([0.0, 0.5])), (0.3, 0.0, np.array([0.5, 0.0])), 45.0)
+        for k, (r0, v0) in enumerate(starts):
+            flight = ref.fly(list(r0), list(v0), 45.0, 9.80665, 7.292115e-5)
+            alone = sphere.landing(r0, v0, 45.0)
+            for status, t in ((alone.status, alone.time_s), (together.status[k], together.time_s[k])):
+                assert status == sphere.LANDED
+                assert t == pytest.approx(flight.landing.time, rel=1e-12, abs=0)
+
+
+class TestSphereEscapes:
+    """Shots above the escape speed √(2GM/R) = 11.18 km/s straight up, on the Earth without
+    rotation and from its pole: they never come back (NEVER, at once, not after 2 000 steps of
+    a search that cannot end), for floats and arrays. Without rotation there is no saddle
+    radius (r_s = ∞): only the bound on Φ at the body's distance can decide it (kills `never`
+    15, 19, 20, 25, 30: that bound made useless, or divided by ω = 0), and a shot barely
+    above the escape speed is unbound too."""
+
+    @pytest.mark.parametrize("speed, lat, w", [(12000.0, 0.0, 0.0), (12000.0, 45.0, 0.0), (11500.0, 90.0, 7.292115e-5)])
+    def test_they_never_land(self, speed, lat, w):
+        e = ref.earth(lat, 9.80665, w, 6.371e6)
+        assert speed > math.sqrt(2.0 * e.gm / 6.371e6)
+        one = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, speed), lat, 9.80665, w)
+        assert one.status == sphere.NEVER and math.isnan(one.time_s)
+        both = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([speed, 50.0])), lat, 9.80665, w)
+        assert list(both.status) == [sphere.NEVER, sphere.LANDED]
+
+    def test_a_shot_a_hair_above_the_escape_speed_never_lands(self):
+        # 3e-5 m/s above √(2gR) at a pole without rotation (GM = gR² there): an orbital energy of
+        # 0.34 J/kg, unbound; it recedes for ever (kills `never_37`: unbound only from 1 J/kg).
+        speed = math.sqrt(2.0 * 9.80665 * 6.371e6) + 3e-5
+        for vz in (speed, np.array([speed])):
+            down = sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, vz), 90.0, 9.80665, 0.0)
+            assert int(np.ravel(down.status)[0]) == sphere.NEVER
+
+
+class TestSphereBroadcastSites:
+    """Site arrays broadcast against each other and against the start as NumPy does: a 2-D
+    array of latitudes, and a row of three latitudes against a 2 × 3 array of heights, give
+    each case what it gives alone, in the broadcast shape (kills `_Inputs.__init__` 51, 52, 53,
+    55: latitudes left unflattened beside flattened starts)."""
+
+    def test_latitudes_in_two_dimensions(self):
+        lat = np.array([[45.0, -30.0], [0.0, 80.0]])
+        down = sphere.landing((0.0, 0.0, 10.0), (1.0, 2.0, 3.0), lat)
+        assert down.time_s.shape == (2, 2)
+        for idx in np.ndindex(2, 2):
+            alone = sphere.landing((0.0, 0.0, 10.0), (1.0, 2.0, 3.0), float(lat[idx]))
+            assert down.time_s[idx] == pytest.approx(alone.time_s, rel=1e-14, abs=0)
+        flight = ref.fly([0.0, 0.0, 10.0], [1.0, 2.0, 3.0], -30.0, 9.80665, 7.292115e-5)
+        assert down.time_s[0, 1] == pytest.approx(flight.landing.time, rel=1e-12, abs=0)
+
+    def test_a_row_of_latitudes_against_a_grid_of_heights(self):
+        z = np.array([[10.0, 20.0, 30.0], [5.0, 6.0, 7.0]])
+        lat = np.array([45.0, -30.0, 0.0])
+        down = sphere.landing((0.0, 0.0, z), (1.0, 2.0, 3.0), lat)
+        assert down.time_s.shape == (2, 3) and down.position_m[1].shape == (2, 3)
+        for i, j in np.ndindex(2, 3):
+            alone = sphere.landing((0.0, 0.0, float(z[i, j])), (1.0, 2.0, 3.0), float(lat[j]))
+            assert down.time_s[i, j] == pytest.approx(alone.time_s, rel=1e-14, abs=0)
+            assert down.position_m[1][i, j] == pytest.approx(alone.position_m[1], rel=1e-13, abs=1e-15)
+
+
+class TestSphereRotationRefusedInAnArray:
+    """A landing asked for an array of sites, one of them spinning past break-up (the pole, where
+    k = ω²R = 4.5 m/s² exceeds g₀ = g = 3.7 m/s²): the refusal names that case's index in the
+    caller's shape, also when the array is solved in one piece (kills `_Inputs.problem_40`:
+    the index shifted by one)."""
+
+    def test_the_first_too_fast_site_is_named(self):
+        with pytest.raises(InvalidInput) as info:
+            sphere.landing((0.0, 0.0, 10.0), (0.0, 0.0, 0.0), np.array([0.0, 90.0, 90.0]), 3.7, 3e-3, 5e5)
+        assert info.value.parameters == ("omega_rad_s", "radius_m", "g_m_s2", "lat_deg")
+        assert info.value.index == (1,) and info.value.value == (3e-3, 5e5, 3.7, 90.0)
+        with pytest.raises(InvalidInput) as info:
+            sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, 1.0), np.array([[0.0, 10.0], [90.0, 0.0]]), 3.7, 3e-3, 5e5)
+        assert info.value.index == (1, 0)
+
+
+class TestSphereLongOrbitAndFastApex:
+    """A 10.8 km/s shot straight up from the equator comes down 28 hours later (apogee near
+    47 000 km, inside the outer sheet of the level surface), and the quarter-hour shot from
+    the pole tops out after 104 s: the landing to 1e-10 (time) and 1e-9 (position) of the
+    DOP853 flight over those 28 hours (they agree to 5e-12 and 3e-11), the apex to 1e-12
+    (they agree to 4e-16). The radial speed d̂·v enters ζ'' and the apex's jerk (kills
+    `_derivatives` 162, 174: a wrong sign, or r_z for r_y, in it)."""
+
+    def test_the_28_hour_orbit_lands_where_it_flies(self):
+        flight = ref.fly([0.0, 0.0, 0.0], [0.0, 0.0, 10800.0], 0.0, 9.80665, 7.292115e-5)
+        for down in (sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, 10800.0), 0.0),
+                     sphere.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([10800.0, 10.0])), 0.0)):
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-10, abs=0)
+            r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert np.max(np.abs(r - flight.landing.position)) <= 1e-9 * np.linalg.norm(flight.landing.position)
+
+    def test_the_fast_shots_apex(self):
+        flight = ref.fly([0.0, 0.0, 10.0], [0.0, 7000.0, 1000.0], 90.0, 9.80665, 7.292115e-5)
+        for top in (sphere.apex((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), 90.0),
+                    sphere.apex((0.0, 0.0, 10.0), (0.0, np.array([7000.0, 10.0]), 1000.0), 90.0)):
+            assert float(np.ravel(top.time_s)[0]) == pytest.approx(flight.apex.time, rel=1e-12, abs=0)
+
+
+class TestSphereSteepFastThrows:
+    """Steep throws at 5–7.9 km/s, with and without rotation: their Kepler orbits' periapses lie
+    deep inside the planet, so the shortcut "the periapsis clears the ground: it never lands"
+    must not fire, and each lands where its DOP853 flight lands (to 1e-11; they agree to 3e-12).
+    The periapsis h²/(GM(1 + e)) needs h² = ρ₀²|v|² − (d·v)², which only a steep throw makes
+    differ from ρ₀²|v|² (kills `_derive_398`, `h²` with + (d·v)², and its kin in the
+    eccentricity if the re-check says so)."""
+
+    @pytest.mark.parametrize("speed, elevation, w", [(7000.0, 45.0, 7.292115e-5), (7800.0, 20.0, 7.292115e-5),
+                                                     (7880.0, 20.0, 0.0), (5000.0, 45.0, 0.0)])
+    def test_it_lands(self, speed, elevation, w):
+        el = math.radians(elevation)
+        velocity = (0.0, speed * math.cos(el), speed * math.sin(el))
+        flight = ref.fly([0.0, 0.0, 10.0], list(velocity), 30.0, 9.80665, w)
+        pair = (0.0, np.array([velocity[1], 10.0]), np.array([velocity[2], 10.0]))
+        for down in (sphere.landing((0.0, 0.0, 10.0), velocity, 30.0, 9.80665, w),
+                     sphere.landing((0.0, 0.0, 10.0), pair, 30.0, 9.80665, w)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-11, abs=0)
+            r = np.array([float(np.ravel(v)[0]) for v in down.position_m])
+            assert np.max(np.abs(r - flight.landing.position)) <= 1e-10 * np.linalg.norm(flight.landing.position)
+
+    def test_a_grazing_shot_below_orbital_speed_lands_after_most_of_an_orbit(self):
+        # 7.8 km/s, 1° up, on the turning Earth: 88 minutes of flight (DOP853 agrees to 3e-11);
+        # its periapsis h²/(GM(1 + e)) needs the eccentricity √(1 + 2Eh²/(GM)²) (kills
+        # `_derive` 411, 414, 415: 2Eh²·(GM)², 3Eh², 2Eh²/1 there).
+        el = math.radians(1.0)
+        velocity = (0.0, 7800.0 * math.cos(el), 7800.0 * math.sin(el))
+        flight = ref.fly([0.0, 0.0, 10.0], list(velocity), 30.0, 9.80665, 7.292115e-5, t_max=8000.0)
+        for down in (sphere.landing((0.0, 0.0, 10.0), velocity, 30.0),
+                     sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([velocity[1], 10.0]), velocity[2]), 30.0)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-9, abs=0)
+
+
+class TestSphereOrbitAboveTheEquator:
+    """7.95 km/s due east from 10 m above the equator of the turning Earth: 8.4 km/s in the
+    inertial frame, above the circular speed, so the orbit's periapsis is the start itself and,
+    in the equator plane, the ground (a circle there) is never reached — DOP853 flies it for
+    20 000 s without a landing. The periapsis shortcut says so at once: NEVER, floats and arrays
+    (kills `_derive_447`: the potential at the periapsis lowered by ω²p², which hides that)."""
+
+    def test_it_never_lands(self):
+        flight = ref.fly([0.0, 0.0, 10.0], [0.0, 7950.0, 0.0], 0.0, 9.80665, 7.292115e-5, t_max=20000.0)
+        assert flight.landing is None
+        one = sphere.landing((0.0, 0.0, 10.0), (0.0, 7950.0, 0.0), 0.0)
+        assert one.status == sphere.NEVER and math.isnan(one.time_s)
+        both = sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([7950.0, 10.0]), 0.0), 0.0)
+        assert list(both.status) == [sphere.NEVER, sphere.LANDED]
