@@ -54,11 +54,15 @@ def earth(lat_deg, g, omega, radius):
         elif lat_deg == 0:
             psi, g0 = mpmath.mpf(0), g_ + k
         else:
-            # g cos λ = (g₀ − k) cos ψ and g sin λ = g₀ sin ψ (the two components of g⃗_eff).
-            def equations(psi, g0):
-                return [g_ * mpmath.cos(lam) - (g0 - k) * mpmath.cos(psi), g_ * mpmath.sin(lam) - g0 * mpmath.sin(psi)]
-
-            psi, g0 = mpmath.findroot(equations, (lam, g_ + k * mpmath.cos(lam) ** 2))
+            # g cos λ = (g₀ − k) cos ψ and g sin λ = g₀ sin ψ (the two components of g⃗_eff):
+            # (g|cos λ|/(g₀ − k))² + (g sin λ/g₀)² = 1, decreasing in g₀ on (k + g|cos λ|, g + k),
+            # so one root there, solved on that bracket. (Two unknowns from g₀ ≈ g + k cos²λ
+            # converged to the other solution, g₀ < k, on a planet near break-up: at k/g₀ ≈ 0.8
+            # and 60°, ψ = 112° instead of 18°.)
+            gc, gs = g_ * abs(mpmath.cos(lam)), g_ * mpmath.sin(lam)
+            g0 = mpmath.findroot(lambda x: (gc / (x - k)) ** 2 + (gs / x) ** 2 - 1, (k + gc, g_ + k),
+                                 solver="anderson")
+            psi = mpmath.atan2(gs / g0, g_ * mpmath.cos(lam) / (g0 - k))
         eps = float(lam - psi)
         gm = float(g0 * mpmath.mpf(radius) ** 2)
     c = 0.0 if abs(lat_deg) == 90 else math.cos(math.radians(lat_deg))

@@ -502,24 +502,6 @@ class TestSphereNearlyCircularShots:
         assert down.status == sphere.NEVER and math.isnan(down.time_s)
 
 
-def bracketed_earth(lat_deg, g, omega, radius):
-    """reference_sphere.earth's site for planets spinning close to break-up: g₀ solved in one
-    unknown on its bracket, (g|cos λ|/(g₀ − k))² + (g sin λ/g₀)² = 1 for g₀ in (k + g|cos λ|, g + k)
-    (decreasing there: one root), ψ from the two components. (reference_sphere.earth's
-    two-unknown findroot starts at g₀ ≈ g + k cos²λ and, at k/g₀ ≈ 0.8, converges to the other
-    solution, g₀ < k: at 60° on the planet below, ψ = 112° instead of 18°.)"""
-    with mpmath.workdps(40):
-        lam = mpmath.radians(mpmath.mpf(lat_deg))
-        g_, k = mpmath.mpf(g), mpmath.mpf(omega) ** 2 * mpmath.mpf(radius)
-        gc, gs = g_ * abs(mpmath.cos(lam)), g_ * mpmath.sin(lam)
-        g0 = mpmath.findroot(lambda x: (gc / (x - k)) ** 2 + (gs / x) ** 2 - 1, (k + gc, g_ + k), solver="anderson")
-        psi = mpmath.atan2(gs / g0, g_ * mpmath.cos(lam) / (g0 - k))
-        eps, gm = float(lam - psi), float(g0 * mpmath.mpf(radius) ** 2)
-    c, s = math.cos(math.radians(lat_deg)), math.sin(math.radians(lat_deg))
-    return ref.Earth(g, omega, radius, gm, eps, np.array([-c, 0.0, s]),
-                     radius * np.array([math.sin(eps), 0.0, math.cos(eps)]))
-
-
 class TestSphereGroundSheets:
     """Where the ground is, on a planet spinning near break-up (R = 500 km, ω = 3e-3 rad/s,
     k = ω²R = 4.5 m/s²). The level surface through the site F has two sheets: on a planet
@@ -536,8 +518,7 @@ class TestSphereGroundSheets:
             (-60.0, (1311.75, -919.32, 706.091)), (-60.0, (-184.346, -286.981, 1098.0))]
 
     @pytest.mark.parametrize("lat, velocity", OPEN)
-    def test_a_landing_anywhere_on_the_sites_sheet(self, monkeypatch, lat, velocity):
-        monkeypatch.setattr(ref, "earth", bracketed_earth)
+    def test_a_landing_anywhere_on_the_sites_sheet(self, lat, velocity):
         problem = sphere._Inputs((0.0, 0.0, 0.0), velocity, lat, 2.0, 3e-3, 5e5).problem()
         assert not problem.phi_f < problem.phi_saddle  # open: the ground does not reach the equator plane
         flight = ref.fly([0.0, 0.0, 0.0], list(velocity), lat, 2.0, 3e-3, radius=5e5)
@@ -551,8 +532,7 @@ class TestSphereGroundSheets:
             assert np.max(np.abs(r - want_r)) <= 1e-11 * np.linalg.norm(want_r) + 1e-15
 
     @pytest.mark.parametrize("vz", [500.0, 800.0])
-    def test_a_shot_that_meets_the_outer_sheet_first_has_not_landed(self, monkeypatch, vz):
-        monkeypatch.setattr(ref, "earth", bracketed_earth)
+    def test_a_shot_that_meets_the_outer_sheet_first_has_not_landed(self, vz):
         flight = ref.fly([0.0, 0.0, 0.0], [0.0, 0.0, vz], 30.0, 1.0, 3e-3, radius=5e5)
         e = flight.earth
         saddle = (e.gm / e.omega ** 2) ** (1.0 / 3.0)
@@ -597,8 +577,7 @@ class TestSphereApexLanesFinishingApart:
     taken as an overshoot, pulled back by 0/0)."""
 
     @pytest.mark.parametrize("lat", [60.0, -60.0])
-    def test_each_lane_as_alone(self, monkeypatch, lat):
-        monkeypatch.setattr(ref, "earth", bracketed_earth)
+    def test_each_lane_as_alone(self, lat):
         base = np.array((math.copysign(389.524, lat), -1104.586, 700.948))  # the south's mirror image
         factors = np.array([1.0, 0.5, 2.0])
         together = sphere.apex((0.0, 0.0, 0.0), tuple(base[i] * factors for i in range(3)), lat, 2.0, 3e-3, 5e5)
@@ -626,8 +605,7 @@ class TestSphereApexBeyondTheSaddle:
         (21600.0, 0.0, 9.80665, 7.292115e-5, 6.371e6),
         (1000.0, 30.0, 1.0, 3e-3, 5e5),
     ])
-    def test_no_top_before_the_level_height_returns_to_zero(self, monkeypatch, vz, lat, g, w, radius):
-        monkeypatch.setattr(ref, "earth", bracketed_earth)
+    def test_no_top_before_the_level_height_returns_to_zero(self, vz, lat, g, w, radius):
         flight = ref.fly([0.0, 0.0, 0.0], [0.0, 0.0, vz], lat, g, w, radius=radius, t_max=3e5)
         assert flight.landing is not None and flight.apex is None
         one = sphere.apex((0.0, 0.0, 0.0), (0.0, 0.0, vz), lat, g, w, radius)
