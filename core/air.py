@@ -222,7 +222,6 @@ def _check(np, name, value, ok, accepted, shape):
 
 
 def _check_body_air(np, shape, law, d, m, cd, bc, alt, temp, pres, wind, wind_from):
-
     known = np.isin(law, _LAWS)
     _check(np, "drag_law", law, known, "SPHERE (1), CONSTANT_CD (2), G1 (3) or G7 (4)", shape)
     needs_dm = (law == SPHERE) | (law == CONSTANT_CD)
@@ -289,7 +288,6 @@ class _Problem:
             st.k = full(area * (cd if law == CONSTANT_CD else 1.0))
             st.d = full(d)
         else:
-
             st.k = full(np.pi / (8.0 * bc))
             st.d = full(0.0 * bc)
             st.table = G1_TABLE if law == G1 else G7_TABLE
@@ -1187,7 +1185,6 @@ def _scalar_flights(kinds, lat, g, w, radius, body, air):
         k = math.pi * d * d / (8.0 * m) * (cd if law == CONSTANT_CD else 1.0)
         diameter = d
     else:
-
         table = G1_TABLE if law == G1 else G7_TABLE
         k, diameter = math.pi / (8.0 * bc), 0.0
     wr = math.radians(wind_from)
@@ -1663,7 +1660,6 @@ def terminal_speed(drag_law, diameter_m, mass_kg, cd, bc_kg_m2, g_m_s2=STANDARD_
     """The speed (m/s) at which drag balances g in the site's still air
     (the lowest such speed: a sphere's drag crisis can make more than one)."""
     import numpy as np
-
 
     air = Air(*air)
     shape, flat = _broadcast_inputs(np, (drag_law, diameter_m, mass_kg, cd, bc_kg_m2, g_m_s2, *air[:3]))
