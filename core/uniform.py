@@ -746,12 +746,15 @@ def _first_event(problem, kind, max_steps):
             done = xp.flatnonzero(done_mask)
             where = index.take(done)
             status_done = status.take(done)
-            found = status_done == FOUND
             out_status[where] = status_done
-            t_hit, r_hit = _finish(problem, state, last, done)
-            out_t[where] = xp.where(found, t_hit, xp.nan)
-            for i in range(3):
-                out_r[i][where] = xp.where(found, r_hit[i], xp.nan)
+            # Only found events are finished, as on the float path: a case that
+            # never lands has no finishing step (τ₀ = ∞), its outputs stay NaN.
+            found = xp.flatnonzero(status_done == FOUND)
+            if found.size:
+                t_hit, r_hit = _finish(problem, state, last, done.take(found))
+                out_t[where.take(found)] = t_hit
+                for i in range(3):
+                    out_r[i][where.take(found)] = r_hit[i]
             live[done] = False
             left = int(xp.count_nonzero(live))
             if not left:

@@ -2,6 +2,7 @@
 against the first event of an independent DOP853 integration."""
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -215,6 +216,31 @@ class TestStatus:
         swept = fall.fall_from_rest(heights, 0.0).landing_status_sphere
         assert list(swept) == [fall.fall_from_rest(float(h), 0.0).landing_status_sphere for h in heights]
         assert list(swept) == [sphere.LANDED, sphere.LANDED, sphere.NO_LANDING, sphere.NO_LANDING, sphere.NO_LANDING]
+
+    @pytest.mark.parametrize("direction", [(1.0, 0.0, 0.0), (0.0, 0.0, 1.0)], ids=["south", "up"])
+    def test_an_array_with_cases_that_never_land_warns_of_nothing(self, direction):
+        """A sweep with escapes and not-guaranteed shots among landings (at 45°): each case as
+        alone, NaN where nothing landed, and no NumPy warning (a notebook shows them; events
+        that never come have no finishing step to extrapolate over)."""
+        speeds = np.array([12e3, 50.0, 11e3, 11.3e3, 9e3, 7.9e3])
+        velocity = tuple(c * speeds for c in direction)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            swept = sphere.landing((0.0, 0.0, 1.0), velocity, 45.0)
+            apexes = sphere.apex((0.0, 0.0, 1.0), (velocity[0], velocity[1], velocity[2] + 10.0), 45.0)
+        assert {sphere.LANDED, sphere.NO_LANDING} <= set(swept.status.tolist())
+        for k, speed in enumerate(speeds):
+            case = tuple(float(c * speed) for c in direction)
+            alone = sphere.landing((0.0, 0.0, 1.0), case, 45.0)
+            assert swept.status[k] == alone.status
+            got = [swept.time_s[k], *(p[k] for p in swept.position_m)]
+            want = [alone.time_s, *alone.position_m]
+            assert np.array_equal(np.isnan(got), np.isnan(want)) and np.isnan(want[0]) == (alone.status != sphere.LANDED)
+            if alone.status == sphere.LANDED:
+                assert_close(got, want, 1e-12, 1e-12)
+            apex_alone = sphere.apex((0.0, 0.0, 1.0), (case[0], case[1], case[2] + 10.0), 45.0)
+            assert apexes.status[k] == apex_alone.status == sphere.FOUND
+            assert_close(apexes.time_s[k], apex_alone.time_s, 1e-12, 0.0)
 
     def test_a_bound_orbit_from_far_away_lands(self):
         r = fall.fall_from_rest(1e8, 90.0)  # on the axis: straight down in about 17 hours
