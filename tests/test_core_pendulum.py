@@ -91,7 +91,7 @@ class TestFiniteAmplitude:
         # small amplitudes keep their digits: m/4 + 9m²/64 + …
         tiny = foucault.foucault(1.0, 45.0, 2e-5).period_effect
         m_tiny = math.sin(math.asin(2e-5) / 2) ** 2
-        assert tiny == pytest.approx(m_tiny / 4 + 9 * m_tiny**2 / 64, rel=1e-13)
+        assert tiny == pytest.approx(m_tiny / 4 + 9 * m_tiny**2 / 64, rel=1e-13, abs=0)
 
     @pytest.mark.parametrize("ratio", [0.05, 0.3, 0.7, 0.98])
     def test_period_matches_the_integrated_plane_pendulum(self, ratio):

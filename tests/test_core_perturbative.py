@@ -143,9 +143,11 @@ class TestSeedWorkedNumbers:
             r = launch.launch(100.0, alpha, 45.0)
             a = math.radians(alpha)
             rng = r.range_m
-            mex66 = math.sqrt(2 * rng**3 / 9.80665) * OMEGA * math.cos(math.pi / 4) * (
-                1 / math.tan(a) ** 0.5 - math.tan(a) ** 1.5 / 3)
-            assert r.downrange_first_m == pytest.approx(mex66, rel=1e-12)
+            size = math.sqrt(2 * rng**3 / 9.80665) * OMEGA * math.cos(math.pi / 4)
+            mex66 = size * (1 / math.tan(a) ** 0.5 - math.tan(a) ** 1.5 / 3)
+            # Relative to the two terms' size: at 60° they cancel (the change is zero there).
+            scale = size * (1 / math.tan(a) ** 0.5 + math.tan(a) ** 1.5 / 3)
+            assert abs(r.downrange_first_m - mex66) <= 1e-12 * scale
 
 
 class TestSymmetriesAndLimits:

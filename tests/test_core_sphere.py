@@ -157,7 +157,7 @@ class TestSecondOrder:
         assert r.south_sphere_m / r.south_second_sphere_m == pytest.approx(1.0, abs=2e-5)
         assert r.south_exact_m / r.south_second_m == pytest.approx(1.0, abs=1e-9)
         assert (r.south_sphere_m - r.south_exact_m) / r.south_second_gradient_m == pytest.approx(1.0, abs=5e-5)
-        assert r.south_second_sphere_m == pytest.approx(r.south_second_m + r.south_second_gradient_m, rel=1e-15)
+        assert r.south_second_sphere_m == pytest.approx(r.south_second_m + r.south_second_gradient_m, rel=1e-15, abs=0)
         assert r.south_second_gradient_m / r.south_second_m == pytest.approx(5 / 3, rel=1e-15)
 
     def test_vertical_throw_has_no_north_south_term_at_second_order(self):
@@ -176,7 +176,7 @@ class TestSecondOrder:
         assert uniform_south[-1] / units[-1] == pytest.approx(8.0, rel=1e-6)
         r = launch.vertical_throw(45.0, height_m=0.1, g_m_s2=9.8)
         assert (r.land_south_second_coriolis_m + r.land_south_second_centrifugal_m
-                == pytest.approx(r.land_south_second_m, rel=1e-15))
+                == pytest.approx(r.land_south_second_m, rel=1e-15, abs=0))
         assert r.land_south_second_m + r.land_south_second_gradient_m == pytest.approx(0.0, abs=1e-30)
         assert r.land_south_second_sphere_m == 0.0
 
