@@ -77,7 +77,7 @@ class TestFoucault:
     def test_default_duration_is_one_sidereal_day_per_case(self):
         w = np.array([7.292115e-5, 1e-3, -2e-3])
         result = foucault.foucault(10.0, 45.0, omega_rad_s=w)
-        assert np.allclose(result.duration_s, 2 * np.pi / np.abs(w), rtol=1e-15)
+        assert np.allclose(result.duration_s, 2 * np.pi / np.abs(w), rtol=1e-15, atol=0)
         with pytest.raises(ValueError, match="duration_s"):
             foucault.foucault(10.0, 45.0, omega_rad_s=np.array([1e-4, 0.0]))
 
@@ -137,8 +137,8 @@ class TestForces:
             assert np.allclose(result.euler, -np.cross(wd, r), rtol=1e-14, atol=0)
             assert np.allclose(result.coriolis, -2 * np.cross(w, v), rtol=1e-14, atol=0)
             assert np.allclose(result.centrifugal, -np.cross(w, np.cross(w, r)), rtol=1e-14, atol=1e-16)
-            assert np.allclose(result.translational, -a)
-            assert np.allclose(result.forces_n(3.0).coriolis, -6 * np.cross(w, v))
+            assert np.allclose(result.translational, -a, rtol=0, atol=0)
+            assert np.allclose(result.forces_n(3.0).coriolis, -6 * np.cross(w, v), rtol=1e-14, atol=0)
 
     def test_earth_case_matches_the_equation_of_motion(self):
         """The uniform model's acceleration minus gravity is Coriolis + centrifugal."""
@@ -146,7 +146,7 @@ class TestForces:
         (pos, vel) = uniform.state_at(0.0, r0, v0, lat)
         problem_acc = uniform._problem(r0, v0, lat, 9.80665, OMEGA)[0].acceleration(0.0)
         f = forces.earth_fictitious(lat, v0, r0)
-        assert np.allclose(np.add(f.coriolis, f.centrifugal) - np.array([0, 0, 9.80665]), problem_acc, rtol=1e-14)
+        assert np.allclose(np.add(f.coriolis, f.centrifugal) - np.array([0, 0, 9.80665]), problem_acc, rtol=1e-14, atol=0)
         assert f.coriolis[0] == pytest.approx(2 * OMEGA * math.sin(math.radians(lat)) * v0[1])
 
     def test_eastward_motion_pushes_up_and_south_in_the_north(self):

@@ -86,7 +86,7 @@ class TestFiniteAmplitude:
         r = foucault.foucault(length, 45.0, x0)
         m = np.sin(np.arcsin(x0 / length) / 2) ** 2
         assert np.allclose(r.swing_period_finite_s, 4 * np.sqrt(length / G) * ellipk(m), rtol=2e-15, atol=0)
-        assert np.allclose(r.amplitude_angle_deg, np.degrees(np.arcsin(x0 / length)), rtol=1e-14)
+        assert np.allclose(r.amplitude_angle_deg, np.degrees(np.arcsin(x0 / length)), rtol=1e-14, atol=0)
         assert np.allclose(r.period_effect, 2 * ellipk(m) / np.pi - 1, rtol=1e-9, atol=1e-15)
         # small amplitudes keep their digits: m/4 + 9m²/64 + …
         tiny = foucault.foucault(1.0, 45.0, 2e-5).period_effect
@@ -115,8 +115,8 @@ class TestFiniteAmplitude:
     def test_elliptic_helpers_against_scipy(self):
         m = np.array([0.0, 1e-12, 1e-4, 0.3, 0.5, 0.9, 1 - 1e-9])
         k_full, s = foucault.elliptic_k_e(np, m)
-        assert np.allclose(k_full, ellipk(m), rtol=1e-14)
-        assert np.allclose(1 - s, ellipe(m) / ellipk(m), rtol=1e-14)
+        assert np.allclose(k_full, ellipk(m), rtol=1e-14, atol=0)
+        assert np.allclose(1 - s, ellipe(m) / ellipk(m), rtol=1e-14, atol=0)
         for mm in m:
             u = np.linspace(-30, 30, 41)
             phi = foucault.jacobi_am(np, u, np.sqrt(1 - mm))

@@ -784,7 +784,7 @@ class TestFall:
             assert got == pytest.approx(ref.solution.sol(t)[0], rel=1e-3)
         ts = np.array([1.0, 2.0])
         assert np.allclose(fall.second_order_south_path(ts, h, lat, g, w),
-                           [fall.second_order_south_path(t, h, lat, g, w) for t in ts], rtol=1e-15)
+                           [fall.second_order_south_path(t, h, lat, g, w) for t in ts], rtol=1e-15, atol=0)
 
 
 # ── the local frame and the series helpers ────────────────────────────────
@@ -838,7 +838,7 @@ class TestSeries:
         for u in (0.0, 0.3, -1.7):
             assert series.horner(coeffs, u) == pytest.approx(sum(c * u**k for k, c in enumerate(coeffs)), rel=1e-15)
         u = np.array([0.3, -1.7])
-        assert np.allclose(series.horner(coeffs, u), [series.horner(coeffs, float(x)) for x in u], rtol=1e-15)
+        assert np.allclose(series.horner(coeffs, u), [series.horner(coeffs, float(x)) for x in u], rtol=1e-15, atol=0)
         assert series.horner([2.5], 7.0) == 2.5 and series.horner([2.5], u).shape == (2,)
 
     def test_the_coefficients_are_taylors(self):
