@@ -1031,3 +1031,66 @@ class TestSafeStepsEdgeCases:
         flight = ref_fly(*case)
         assert top.status == uniform.FOUND and top.time_s == pytest.approx(flight.apex.time, rel=1e-10)
         assert close(top.position_m, flight.apex.position, 1e-8, 1e-10)
+
+
+# ── run 4, last part: the safe steps' third bound and the statuses of extreme inputs ──────
+
+def eom_rates(r, v, wv, g):
+    """a, ȧ and ä of the uniform model's equation of motion at states (rows of r, v):
+    a = −g ẑ − 2ω⃗ × v − ω⃗ × (ω⃗ × r), ȧ = −2ω⃗ × a − ω⃗ × (ω⃗ × v), ä = −2ω⃗ × ȧ − ω⃗ × (ω⃗ × a)."""
+    a = -g * np.array([0.0, 0.0, 1.0]) - 2 * np.cross(wv, v) - np.cross(wv, np.cross(wv, r))
+    j = -2 * np.cross(wv, a) - np.cross(wv, np.cross(wv, v))
+    s = -2 * np.cross(wv, j) - np.cross(wv, np.cross(wv, a))
+    return a, j, s
+
+
+def moving_with_twice_the_ground(r0, lat, w):
+    """The velocity ω n̂ × r₀ (inertial velocity 2ω⃗ × r₀)."""
+    wv = reference.omega_vector(lat, w)
+    return tuple(float(x) for x in np.cross(wv, r0))
+
+
+class TestThirdBoundContract:
+    """_Problem.third_bound(state, τ, kind) is the bound B on |f‴| over [t, t + τ] that makes a
+    safe step safe and its finish certified: |ȧ_z| for the landing (f = z), |ä_z| for the apex
+    (f = v_z). Checked against the true rates along DOP853 flights sampled densely over the
+    interval, where the bound is nearly tight (within 5/3 at the worst: a fast vertical shot at
+    the equator, ȧ_z ≈ −3ω²v_z against 5ω²V), for tiny and long intervals (ωτ from 1e-4 to 30)."""
+
+    CASES = [
+        # 100 m/s straight up at the equator of a planet turning at 1 rad/s: ȧ_z ≈ −3ω²v_z
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 100.0), 0.0, 9.8, 1.0),
+        # the same in a weak gravity (0.01 m/s²): over long intervals |r| grows like v τ
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 100.0), 0.0, 0.01, 1.0),
+        # a 10 cm/s hop at the equator of a planet turning at 5 rad/s: ä_z ≈ 3ω²g at the start
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 0.1), 0.0, 9.8, 5.0),
+        # the same hop, slow rotation (0.1 rad/s): over ωτ ≈ 1 v_z grows by gτ, ȧ_z by 3ω²gτ
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 0.1), 0.0, 9.8, 0.1),
+        # 1 km east of the origin, moving with ω n̂ × r₀ (the inertial velocity 2ω⃗ × r₀)
+        ((0.0, 1000.0, 10.0), moving_with_twice_the_ground((0.0, 1000.0, 10.0), 0.0, 1.0), 0.0, 9.8, 1.0),
+        # a general throw at 35°, reversed rotation, southern hemisphere
+        ((300.0, 200.0, 10.0), (30.0, -60.0, 20.0), -35.0, 9.8, -0.5),
+    ]
+    SPANS = (1e-4, 0.1, 0.5, 1.0, 5.0, 30.0)  # ωτ
+
+    @pytest.mark.parametrize("case", CASES)
+    def test_the_bound_holds_along_real_flights(self, case):
+        r0, v0, lat, g, w = case
+        wv = reference.omega_vector(lat, w)
+        starts = (0.0, 0.5 / abs(w))
+        t_end = starts[-1] + max(self.SPANS) / abs(w)
+
+        def rhs(t, y):
+            return np.concatenate([y[3:], eom_rates(y[:3], y[3:], wv, g)[0]])
+
+        sol = solve_ivp(rhs, (0.0, t_end), np.array(r0 + v0, float), method="DOP853", rtol=1e-12, atol=1e-9,
+                        dense_output=True)
+        problem = uniform._problem(r0, v0, lat, g, w)[0]
+        for t0 in starts:
+            state = problem._state(t0)
+            for span in self.SPANS:
+                tau = span / abs(w)
+                y = sol.sol(t0 + np.linspace(0.0, tau, 601))
+                _a, jerk, snap = eom_rates(y[:3].T, y[3:].T, wv, g)
+                for kind, true in (("landing", jerk[:, 2]), ("apex", snap[:, 2])):
+                    assert problem.third_bound(state, tau, kind) >= np.max(np.abs(true)), (t0, span, kind)
