@@ -1094,3 +1094,18 @@ class TestThirdBoundContract:
                 _a, jerk, snap = eom_rates(y[:3].T, y[3:].T, wv, g)
                 for kind, true in (("landing", jerk[:, 2]), ("apex", snap[:, 2])):
                     assert problem.third_bound(state, tau, kind) >= np.max(np.abs(true)), (t0, span, kind)
+
+
+class TestStatesBeyondTheFloats:
+    def test_a_flight_whose_steps_overflow_is_not_guaranteed(self):
+        # 1e200 m up in a gravity of 1e-200 m/s² at the equator of a planet turning at 1e-3 rad/s:
+        # the landing is 1.4e200 s away (ωT ≈ 1e197, safe steps), and the steps' bounds and states
+        # overflow: each search ends as NOT_GUARANTEED with NaN values, not with an exception
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            one = uniform.landing((0.0, 0.0, 1e200), (0.0, 1.0, 0.0), 0.0, 1e-200, 1e-3)
+            many = uniform.landing((0.0, 0.0, 1e200), (0.0, 1.0, np.array([0.0, 0.0])), 0.0, 1e-200, 1e-3)
+        assert one.status == uniform.NOT_GUARANTEED and math.isnan(one.time_s)
+        assert all(math.isnan(x) for x in one.position_m)
+        assert list(many.status) == [uniform.NOT_GUARANTEED] * 2 and many.status.dtype == np.int8
+        assert np.isnan(many.time_s).all()
