@@ -1109,3 +1109,61 @@ class TestStatesBeyondTheFloats:
         assert all(math.isnan(x) for x in one.position_m)
         assert list(many.status) == [uniform.NOT_GUARANTEED] * 2 and many.status.dtype == np.int8
         assert np.isnan(many.time_s).all()
+
+
+def mp_landing(r0, v0, lat, g, w, t_guess):
+    """The landing (z = 0) at 50 digits, from the inertial frame: there gravity is −g ẑ turning
+    with the planet, r_I(t) = r₀ + (v₀ + ω⃗ × r₀)t + ∫₀ᵗ (t − s) R(ωs)(−g ẑ) ds (Rodrigues' R
+    about n̂, integrated term by term), and r(t) = R(−ωt) r_I(t). Returns the time, its shift
+    from the flat-Earth time and the displacement (x, y) from the flat-Earth landing point."""
+    with mpmath.workdps(50):
+        lam = mpmath.radians(lat)
+        n = [-mpmath.cos(lam), mpmath.mpf(0), mpmath.sin(lam)]
+        r0, v0 = [mpmath.mpf(x) for x in r0], [mpmath.mpf(x) for x in v0]
+        g, w = mpmath.mpf(g), mpmath.mpf(w)
+
+        def cross(a, b):
+            return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+        def turn(x, phi):
+            nx, dot = cross(n, x), sum(n[i] * x[i] for i in range(3))
+            return [x[i] * mpmath.cos(phi) + nx[i] * mpmath.sin(phi) + n[i] * dot * (1 - mpmath.cos(phi))
+                    for i in range(3)]
+
+        grav = [mpmath.mpf(0), mpmath.mpf(0), -g]
+        v_inertial = [v0[i] + w * cross(n, r0)[i] for i in range(3)]
+
+        def position(t):
+            c = (1 - mpmath.cos(w * t)) / w**2  # ∫(t − s) cos ωs ds
+            s = (w * t - mpmath.sin(w * t)) / w**2  # ∫(t − s) sin ωs ds
+            ng, dot = cross(n, grav), sum(n[i] * grav[i] for i in range(3))
+            r_i = [r0[i] + v_inertial[i] * t + grav[i] * c + ng[i] * s + n[i] * dot * (t * t / 2 - c)
+                   for i in range(3)]
+            return turn(r_i, -w * t)
+
+        t = mpmath.findroot(lambda x: position(x)[2], mpmath.mpf(t_guess))
+        t_flat = (v0[2] + mpmath.sqrt(v0[2] ** 2 + 2 * g * r0[2])) / g
+        r = position(t)
+        return t, t - t_flat, [r[0] - (r0[0] + v0[0] * t_flat), r[1] - (r0[1] + v0[1] * t_flat)]
+
+
+class TestSmallRotationNewtonStop:
+    """On the small-rotation path Newton's iteration stops, without a confirming evaluation, when
+    the next error bound (g/W)·step² (|z''|/2|z'| ≤ g/W near the flat-Earth landing, W the flat
+    descent speed) is below rounding. The bound's scale matters most where W is tiny: a drop of
+    10 nm (W = 0.44 mm/s) on a planet turning fast enough for ωT = 0.06, whose second-order start
+    leaves ~(ωT)³ of the shift to Newton. Time shift and displacement to full relative precision
+    against the 50-digit landing."""
+
+    @pytest.mark.parametrize("theta, lat", [(0.06, 0.0), (0.06, 45.0), (0.03, -30.0)])
+    def test_a_drop_of_ten_nanometres_lands_to_rounding(self, theta, lat):
+        z0, g = 1e-8, 9.8
+        w = theta * g / math.sqrt(2 * g * z0)
+        args = ((0.0, 0.0, z0), (0.001, 0.002, 0.0), lat, g, w)
+        down = uniform.landing(*args)
+        assert down.status == uniform.FOUND and 1.5 * w * down.flat_time_s < 0.1  # Newton's path
+        t, shift, displacement = mp_landing(*args, down.time_s)
+        assert down.time_s == pytest.approx(float(t), rel=4 * EPS, abs=0.0)
+        assert down.time_shift_s == pytest.approx(float(shift), rel=1e-14, abs=0.0)
+        for got, want in zip(down.displacement_m[:2], displacement):
+            assert got == pytest.approx(float(want), rel=1e-14, abs=0.0)
