@@ -256,7 +256,8 @@ class _Problem:
         big = lambda v: _largest_abs(xp, v)  # noqa: E731
         w_big = big(self.omega)
         r = [big(v) for v in self.r0]
-        v_big = math.sqrt(sum(big(v) ** 2 for v in self.v0)) + w_big * math.sqrt(sum(x * x for x in r))
+        # x * x, not x ** 2: a float power raises OverflowError where a product gives inf
+        v_big = math.sqrt(sum(big(v) * big(v) for v in self.v0)) + w_big * math.sqrt(sum(x * x for x in r))
         return v_big, math.sqrt(sum(x * x for x in r)), w_big, big(self.g), float(xp.min(self.g))
 
     @cached_property

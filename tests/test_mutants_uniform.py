@@ -1167,3 +1167,19 @@ class TestSmallRotationNewtonStop:
         assert down.time_shift_s == pytest.approx(float(shift), rel=1e-14, abs=0.0)
         for got, want in zip(down.displacement_m[:2], displacement):
             assert got == pytest.approx(float(want), rel=1e-14, abs=0.0)
+
+
+class TestApexBeyondTheFloats:
+    def test_an_apex_beyond_the_floats_is_not_guaranteed_for_arrays_too(self):
+        # a speed of 1e160 m/s: its square overflows; the float call ends NOT_GUARANTEED, and so
+        # must the same case in an array beside one of 1e150 m/s, whose top is the float call's
+        # (at ωt ≈ 0.86, where the turning frame's v_z = V(cos ωt − ωt sin ωt) vanishes; the
+        # bounds over all cases once raised OverflowError from a float power)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            one = uniform.apex((0.0, 0.0, 0.0), (0.0, 1.0, 1e160), 0.0, 9.8, 1e-3)
+            many = uniform.apex((0.0, 0.0, 0.0), (0.0, 1.0, np.array([1e160, 1e150])), 0.0, 9.8, 1e-3)
+            other = uniform.apex((0.0, 0.0, 0.0), (0.0, 1.0, 1e150), 0.0, 9.8, 1e-3)
+        assert one.status == uniform.NOT_GUARANTEED and math.isnan(one.time_s)
+        assert list(many.status) == [uniform.NOT_GUARANTEED, other.status] and math.isnan(many.time_s[0])
+        assert many.time_s[1] == pytest.approx(other.time_s, rel=1e-15, abs=0.0)
