@@ -1183,3 +1183,24 @@ class TestApexBeyondTheFloats:
         assert one.status == uniform.NOT_GUARANTEED and math.isnan(one.time_s)
         assert list(many.status) == [uniform.NOT_GUARANTEED, other.status] and math.isnan(many.time_s[0])
         assert many.time_s[1] == pytest.approx(other.time_s, rel=1e-15, abs=0.0)
+
+
+class TestSafeStepContract:
+    """_safe_step(…) returns a step τ and a margin m with |f(t + σ) − (f + f′σ + ½f″σ²)| ≤ ½mσ²
+    for σ ∈ [0, τ] (and so f > 0 there): the retried shorter caps must keep the landing's own
+    bound. Checked against DOP853 on a 100 km/s northward shot at 45° on a planet turning at
+    0.01 rad/s, whose |ȧ_z| ≈ ω²|v_x| (10 m/s³) is far above the apex's bound (12ω³V ≈ 1 m/s³)."""
+
+    @pytest.mark.parametrize("vx, t0", [(-1e5, 1.35), (1e5, 2.7), (-1e5, 0.0)])
+    def test_the_margin_holds_over_the_step(self, vx, t0):
+        r0, v0, lat, g, w = (0.0, 0.0, 100.0), (vx, 0.0, 0.0), 45.0, 9.8, 0.01
+        problem = uniform._problem(r0, v0, lat, g, w)[0]
+        state = problem._state(t0)
+        f, f1, f2 = problem.values(state, "landing")
+        tau, margin, _tau0 = uniform._safe_step(uniform.ScalarMath, problem, state, f, f1, f2, "landing")
+        assert 0.0 < tau < math.inf
+        sigma = np.linspace(0.0, tau, 401)
+        r, _v, _wv = eom_state(r0, v0, lat, g, w, t0 + tau, t0 + sigma)
+        quadratic = f + f1 * sigma + 0.5 * f2 * sigma * sigma
+        assert np.all(np.abs(r[2] - quadratic) <= 0.5 * margin * sigma * sigma + 1e-6)
+        assert np.all(r[2] > 0.0)
