@@ -1031,3 +1031,176 @@ class TestSafeStepsEdgeCases:
         flight = ref_fly(*case)
         assert top.status == uniform.FOUND and top.time_s == pytest.approx(flight.apex.time, rel=1e-10)
         assert close(top.position_m, flight.apex.position, 1e-8, 1e-10)
+
+
+# ── run 4, last part: the safe steps' third bound and the statuses of extreme inputs ──────
+
+def eom_rates(r, v, wv, g):
+    """a, ȧ and ä of the uniform model's equation of motion at states (rows of r, v):
+    a = −g ẑ − 2ω⃗ × v − ω⃗ × (ω⃗ × r), ȧ = −2ω⃗ × a − ω⃗ × (ω⃗ × v), ä = −2ω⃗ × ȧ − ω⃗ × (ω⃗ × a)."""
+    a = -g * np.array([0.0, 0.0, 1.0]) - 2 * np.cross(wv, v) - np.cross(wv, np.cross(wv, r))
+    j = -2 * np.cross(wv, a) - np.cross(wv, np.cross(wv, v))
+    s = -2 * np.cross(wv, j) - np.cross(wv, np.cross(wv, a))
+    return a, j, s
+
+
+def moving_with_twice_the_ground(r0, lat, w):
+    """The velocity ω n̂ × r₀ (inertial velocity 2ω⃗ × r₀)."""
+    wv = reference.omega_vector(lat, w)
+    return tuple(float(x) for x in np.cross(wv, r0))
+
+
+class TestThirdBoundContract:
+    """_Problem.third_bound(state, τ, kind) is the bound B on |f‴| over [t, t + τ] that makes a
+    safe step safe and its finish certified: |ȧ_z| for the landing (f = z), |ä_z| for the apex
+    (f = v_z). Checked against the true rates along DOP853 flights sampled densely over the
+    interval, where the bound is nearly tight (within 5/3 at the worst: a fast vertical shot at
+    the equator, ȧ_z ≈ −3ω²v_z against 5ω²V), for tiny and long intervals (ωτ from 1e-4 to 30)."""
+
+    CASES = [
+        # 100 m/s straight up at the equator of a planet turning at 1 rad/s: ȧ_z ≈ −3ω²v_z
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 100.0), 0.0, 9.8, 1.0),
+        # the same in a weak gravity (0.01 m/s²): over long intervals |r| grows like v τ
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 100.0), 0.0, 0.01, 1.0),
+        # a 10 cm/s hop at the equator of a planet turning at 5 rad/s: ä_z ≈ 3ω²g at the start
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 0.1), 0.0, 9.8, 5.0),
+        # the same hop, slow rotation (0.1 rad/s): over ωτ ≈ 1 v_z grows by gτ, ȧ_z by 3ω²gτ
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 0.1), 0.0, 9.8, 0.1),
+        # 1 km east of the origin, moving with ω n̂ × r₀ (the inertial velocity 2ω⃗ × r₀)
+        ((0.0, 1000.0, 10.0), moving_with_twice_the_ground((0.0, 1000.0, 10.0), 0.0, 1.0), 0.0, 9.8, 1.0),
+        # a general throw at 35°, reversed rotation, southern hemisphere
+        ((300.0, 200.0, 10.0), (30.0, -60.0, 20.0), -35.0, 9.8, -0.5),
+    ]
+    SPANS = (1e-4, 0.1, 0.5, 1.0, 5.0, 30.0)  # ωτ
+
+    @pytest.mark.parametrize("case", CASES)
+    def test_the_bound_holds_along_real_flights(self, case):
+        r0, v0, lat, g, w = case
+        wv = reference.omega_vector(lat, w)
+        starts = (0.0, 0.5 / abs(w))
+        t_end = starts[-1] + max(self.SPANS) / abs(w)
+
+        def rhs(t, y):
+            return np.concatenate([y[3:], eom_rates(y[:3], y[3:], wv, g)[0]])
+
+        sol = solve_ivp(rhs, (0.0, t_end), np.array(r0 + v0, float), method="DOP853", rtol=1e-12, atol=1e-9,
+                        dense_output=True)
+        problem = uniform._problem(r0, v0, lat, g, w)[0]
+        for t0 in starts:
+            state = problem._state(t0)
+            for span in self.SPANS:
+                tau = span / abs(w)
+                y = sol.sol(t0 + np.linspace(0.0, tau, 601))
+                _a, jerk, snap = eom_rates(y[:3].T, y[3:].T, wv, g)
+                for kind, true in (("landing", jerk[:, 2]), ("apex", snap[:, 2])):
+                    assert problem.third_bound(state, tau, kind) >= np.max(np.abs(true)), (t0, span, kind)
+
+
+class TestStatesBeyondTheFloats:
+    def test_a_flight_whose_steps_overflow_is_not_guaranteed(self):
+        # 1e200 m up in a gravity of 1e-200 m/s² at the equator of a planet turning at 1e-3 rad/s:
+        # the landing is 1.4e200 s away (ωT ≈ 1e197, safe steps), and the steps' bounds and states
+        # overflow: each search ends as NOT_GUARANTEED with NaN values, not with an exception
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            one = uniform.landing((0.0, 0.0, 1e200), (0.0, 1.0, 0.0), 0.0, 1e-200, 1e-3)
+            many = uniform.landing((0.0, 0.0, 1e200), (0.0, 1.0, np.array([0.0, 0.0])), 0.0, 1e-200, 1e-3)
+        assert one.status == uniform.NOT_GUARANTEED and math.isnan(one.time_s)
+        assert all(math.isnan(x) for x in one.position_m)
+        assert list(many.status) == [uniform.NOT_GUARANTEED] * 2 and many.status.dtype == np.int8
+        assert np.isnan(many.time_s).all()
+
+
+def mp_landing(r0, v0, lat, g, w, t_guess):
+    """The landing (z = 0) at 50 digits, from the inertial frame: there gravity is −g ẑ turning
+    with the planet, r_I(t) = r₀ + (v₀ + ω⃗ × r₀)t + ∫₀ᵗ (t − s) R(ωs)(−g ẑ) ds (Rodrigues' R
+    about n̂, integrated term by term), and r(t) = R(−ωt) r_I(t). Returns the time, its shift
+    from the flat-Earth time and the displacement (x, y) from the flat-Earth landing point."""
+    with mpmath.workdps(50):
+        lam = mpmath.radians(lat)
+        n = [-mpmath.cos(lam), mpmath.mpf(0), mpmath.sin(lam)]
+        r0, v0 = [mpmath.mpf(x) for x in r0], [mpmath.mpf(x) for x in v0]
+        g, w = mpmath.mpf(g), mpmath.mpf(w)
+
+        def cross(a, b):
+            return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+        def turn(x, phi):
+            nx, dot = cross(n, x), sum(n[i] * x[i] for i in range(3))
+            return [x[i] * mpmath.cos(phi) + nx[i] * mpmath.sin(phi) + n[i] * dot * (1 - mpmath.cos(phi))
+                    for i in range(3)]
+
+        grav = [mpmath.mpf(0), mpmath.mpf(0), -g]
+        v_inertial = [v0[i] + w * cross(n, r0)[i] for i in range(3)]
+
+        def position(t):
+            c = (1 - mpmath.cos(w * t)) / w**2  # ∫(t − s) cos ωs ds
+            s = (w * t - mpmath.sin(w * t)) / w**2  # ∫(t − s) sin ωs ds
+            ng, dot = cross(n, grav), sum(n[i] * grav[i] for i in range(3))
+            r_i = [r0[i] + v_inertial[i] * t + grav[i] * c + ng[i] * s + n[i] * dot * (t * t / 2 - c)
+                   for i in range(3)]
+            return turn(r_i, -w * t)
+
+        t = mpmath.findroot(lambda x: position(x)[2], mpmath.mpf(t_guess))
+        t_flat = (v0[2] + mpmath.sqrt(v0[2] ** 2 + 2 * g * r0[2])) / g
+        r = position(t)
+        return t, t - t_flat, [r[0] - (r0[0] + v0[0] * t_flat), r[1] - (r0[1] + v0[1] * t_flat)]
+
+
+class TestSmallRotationNewtonStop:
+    """On the small-rotation path Newton's iteration stops, without a confirming evaluation, when
+    the next error bound (g/W)·step² (|z''|/2|z'| ≤ g/W near the flat-Earth landing, W the flat
+    descent speed) is below rounding. The bound's scale matters most where W is tiny: a drop of
+    10 nm (W = 0.44 mm/s) on a planet turning fast enough for ωT = 0.06, whose second-order start
+    leaves ~(ωT)³ of the shift to Newton. Time shift and displacement to full relative precision
+    against the 50-digit landing."""
+
+    @pytest.mark.parametrize("theta, lat", [(0.06, 0.0), (0.06, 45.0), (0.03, -30.0)])
+    def test_a_drop_of_ten_nanometres_lands_to_rounding(self, theta, lat):
+        z0, g = 1e-8, 9.8
+        w = theta * g / math.sqrt(2 * g * z0)
+        args = ((0.0, 0.0, z0), (0.001, 0.002, 0.0), lat, g, w)
+        down = uniform.landing(*args)
+        assert down.status == uniform.FOUND and 1.5 * w * down.flat_time_s < 0.1  # Newton's path
+        t, shift, displacement = mp_landing(*args, down.time_s)
+        assert down.time_s == pytest.approx(float(t), rel=4 * EPS, abs=0.0)
+        assert down.time_shift_s == pytest.approx(float(shift), rel=1e-14, abs=0.0)
+        for got, want in zip(down.displacement_m[:2], displacement):
+            assert got == pytest.approx(float(want), rel=1e-14, abs=0.0)
+
+
+class TestApexBeyondTheFloats:
+    def test_an_apex_beyond_the_floats_is_not_guaranteed_for_arrays_too(self):
+        # a speed of 1e160 m/s: its square overflows; the float call ends NOT_GUARANTEED, and so
+        # must the same case in an array beside one of 1e150 m/s, whose top is the float call's
+        # (at ωt ≈ 0.86, where the turning frame's v_z = V(cos ωt − ωt sin ωt) vanishes; the
+        # bounds over all cases once raised OverflowError from a float power)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            one = uniform.apex((0.0, 0.0, 0.0), (0.0, 1.0, 1e160), 0.0, 9.8, 1e-3)
+            many = uniform.apex((0.0, 0.0, 0.0), (0.0, 1.0, np.array([1e160, 1e150])), 0.0, 9.8, 1e-3)
+            other = uniform.apex((0.0, 0.0, 0.0), (0.0, 1.0, 1e150), 0.0, 9.8, 1e-3)
+        assert one.status == uniform.NOT_GUARANTEED and math.isnan(one.time_s)
+        assert list(many.status) == [uniform.NOT_GUARANTEED, other.status] and math.isnan(many.time_s[0])
+        assert many.time_s[1] == pytest.approx(other.time_s, rel=1e-15, abs=0.0)
+
+
+class TestSafeStepContract:
+    """_safe_step(…) returns a step τ and a margin m with |f(t + σ) − (f + f′σ + ½f″σ²)| ≤ ½mσ²
+    for σ ∈ [0, τ] (and so f > 0 there): the retried shorter caps must keep the landing's own
+    bound. Checked against DOP853 on a 100 km/s northward shot at 45° on a planet turning at
+    0.01 rad/s, whose |ȧ_z| ≈ ω²|v_x| (10 m/s³) is far above the apex's bound (12ω³V ≈ 1 m/s³)."""
+
+    @pytest.mark.parametrize("vx, t0", [(-1e5, 1.35), (1e5, 2.7), (-1e5, 0.0)])
+    def test_the_margin_holds_over_the_step(self, vx, t0):
+        r0, v0, lat, g, w = (0.0, 0.0, 100.0), (vx, 0.0, 0.0), 45.0, 9.8, 0.01
+        problem = uniform._problem(r0, v0, lat, g, w)[0]
+        state = problem._state(t0)
+        f, f1, f2 = problem.values(state, "landing")
+        tau, margin, _tau0 = uniform._safe_step(uniform.ScalarMath, problem, state, f, f1, f2, "landing")
+        assert 0.0 < tau < math.inf
+        sigma = np.linspace(0.0, tau, 401)
+        r, _v, _wv = eom_state(r0, v0, lat, g, w, t0 + tau, t0 + sigma)
+        quadratic = f + f1 * sigma + 0.5 * f2 * sigma * sigma
+        assert np.all(np.abs(r[2] - quadratic) <= 0.5 * margin * sigma * sigma + 1e-6)
+        assert np.all(r[2] > 0.0)
