@@ -99,8 +99,8 @@ def test_fall_series_equals_core_on_random_inputs():
     for _ in range(20):
         height, lat, grav, w = 10 ** rng.uniform(-2, 4), rng.uniform(-89, 89), rng.uniform(1, 20), 7.292115e-5
         core = fall.fall_from_rest(height, lat, grav, w)
-        assert f_east(height, math.radians(lat), grav, w) == pytest.approx(core.east_first_m, rel=1e-12)
-        assert f_south(height, math.radians(lat), grav, w) == pytest.approx(core.south_second_m, rel=1e-12)
+        assert f_east(height, math.radians(lat), grav, w) == pytest.approx(core.east_first_m, rel=1e-12, abs=0)
+        assert f_south(height, math.radians(lat), grav, w) == pytest.approx(core.south_second_m, rel=1e-12, abs=0)
 
 
 def test_launch_series_equals_core_on_random_inputs():
