@@ -491,7 +491,9 @@ def _in_chunks(problem, solve, result_type):
 def _solve_landing(problem) -> Landing:
     xp, g = problem.xp, problem.g
     z0, vz = problem.r0[2], problem.v0[2]
-    w_land = xp.sqrt(vz * vz + 2 * g * z0)  # flat-Earth speed of descent at z = 0
+    # The flat-Earth speed of descent at z = 0, √(v_z² + 2g z₀), as a hypotenuse: v_z² underflows
+    # below 1e-154 m/s (to 0 below 1e-162, where g/w would divide by zero).
+    w_land = xp.hypot(vz, xp.sqrt(2 * g * z0))
     t_flat = (vz + w_land) / g
 
     def height_and_rate(delta):

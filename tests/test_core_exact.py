@@ -137,3 +137,18 @@ def test_scalar_call_returns_floats():
     """Plain floats in, plain numbers out: floats, and ints for the status codes."""
     result = launch.launch(100.0, 45.0, 45.0)
     assert all(type(v) is (int if "status" in k else float) for k, v in result._asdict().items())
+
+
+@pytest.mark.parametrize("speed", [1e-300, 1e-200, 1e-160, 1e-155, 1e-150])
+def test_a_throw_too_slow_for_its_square_lands_at_2v_over_g(speed):
+    """v_z² underflows below ~1e-154 m/s (to zero below ~1e-162): the flat speed of descent
+    √(v_z² + 2g z₀) must still be v_z from the ground (it divided by zero at 1e-300). The flight
+    lasts ~1e-300 s, so the rotation's share, (ωT)², is far below rounding: T = 2v/g."""
+    g = 9.80665
+    alone = uniform.landing((0.0, 0.0, 0.0), (0.0, 0.0, speed), 45.0, g)
+    assert alone.status == uniform.LANDED
+    assert alone.time_s == pytest.approx(2 * speed / g, rel=1e-15, abs=0)
+    swept = uniform.landing((0.0, 0.0, 0.0), (0.0, 0.0, np.array([speed, 1.0])), 45.0, g)
+    assert swept.time_s[0] == pytest.approx(2 * speed / g, rel=1e-15, abs=0)
+    assert swept.time_s[1] == pytest.approx(uniform.landing((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), 45.0, g).time_s,
+                                            rel=1e-14, abs=0)
