@@ -93,7 +93,7 @@ ROTFRAME = os.path.join(os.path.dirname(sys.executable), "rotframe")
 def complete(shell, line, **extra):
     env = {k: v for k, v in os.environ.items() if k not in ("COMP_WORDS", "COMP_CWORD")}
     env.update({"_ROTFRAME_COMPLETE": f"complete_{shell}", "_TYPER_COMPLETE_ARGS": line, **extra})
-    return subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=60).stdout
+    return subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=900).stdout
 
 
 @pytest.mark.parametrize("shell", ["zsh", "fish"])

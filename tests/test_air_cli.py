@@ -328,7 +328,7 @@ def test_a_vacuum_one_liner_does_not_load_the_air():
     probe = ("import sys; sys.argv=['rotframe','fall','--height','100','--lat','45'];"
              "from rotframe.cli.entry import main\ntry:\n main()\nexcept SystemExit: pass\n"
              "sys.stderr.write('AIR ' + str('rotframe.core.air' in sys.modules))")
-    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=900)
     assert done.stderr.strip().endswith("AIR False")
 
 

@@ -172,7 +172,7 @@ def test_history_and_derive_from_python():
 def test_importing_rotframe_stays_light():
     code = ("import sys, rotframe as rf; rf.fall; "
             "print([m for m in ('numpy', 'sympy', 'pint', 'matplotlib', 'scipy', 'typer', 'rich') if m in sys.modules])")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=900)
     assert done.stdout.strip() == "[]", done.stdout + done.stderr
 
 

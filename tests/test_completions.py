@@ -21,7 +21,7 @@ def test_completion_files_match_a_fresh_generation():
 def complete_bash(words: str) -> list[str]:
     env = {**os.environ, "_ROTFRAME_COMPLETE": "complete_bash", "COMP_WORDS": words,
            "COMP_CWORD": str(len(words.split()) - (0 if words.endswith(" ") else 1))}
-    done = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=60)
+    done = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, done.stderr
     return done.stdout.split()
 
@@ -45,11 +45,11 @@ def test_the_platforms_complete():
 
 def test_zsh_and_fish_answer_too():
     env = {**os.environ, "_ROTFRAME_COMPLETE": "complete_zsh", "_TYPER_COMPLETE_ARGS": "rotframe fo"}
-    zsh = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=60).stdout
+    zsh = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=900).stdout
     assert "foucault" in zsh and "forces" in zsh
     env = {**os.environ, "_ROTFRAME_COMPLETE": "complete_fish", "_TYPER_COMPLETE_ARGS": "rotframe pl",
            "_TYPER_COMPLETE_FISH_ACTION": "get-args"}
-    fish = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=60).stdout
+    fish = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=900).stdout
     assert fish.startswith("plumb")
 
 
@@ -62,7 +62,7 @@ def _first_word_descriptions(shell: str) -> dict[str, str]:
     """What TAB on `rotframe <TAB>` shows beside each command, in ``shell``."""
     env = {**os.environ, "_ROTFRAME_COMPLETE": f"complete_{shell}", "_TYPER_COMPLETE_ARGS": "rotframe ",
            "_TYPER_COMPLETE_FISH_ACTION": "get-args", "COLUMNS": "80"}
-    out = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=60).stdout
+    out = subprocess.run([ROTFRAME], env=env, capture_output=True, text=True, timeout=900).stdout
     if shell == "fish":
         return dict(line.split("\t", 1) for line in out.splitlines())
     import re

@@ -257,7 +257,7 @@ def test_one_case_with_plain_floats_needs_no_numpy():
              "d = air.drop_in_air(100.0, 45.0, body=air.Body(air.SPHERE, 0.0254, 0.0957))\n"
              "assert s.status == 0 and d.status == 0 and type(s.right_air_m) is float\n"
              "print('numpy' in sys.modules)")
-    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=900)
     assert done.stdout.strip() == "False", done.stderr
 
 

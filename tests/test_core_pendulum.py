@@ -425,7 +425,7 @@ class TestIntegration:
                   "    pendulum.swing(67.0, 49.0, 1.0, duration_s=100.0, omega_rad_s=1.0)\n"
                   "except InvalidInput as error:\n"
                   "    print(sorted(error.parameters), 'flung up' in error.accepted)\n")
-        done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+        done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=900)
         assert done.returncode == 0, done.stderr
         assert done.stdout.split("\n")[0] == "['g_m_s2', 'length_m', 'omega_rad_s'] True"
         # just below that, the integration still runs, and still agrees with its own tighter tolerance

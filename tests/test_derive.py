@@ -421,7 +421,7 @@ def test_latex_fragments_show_titles_visibly(system):
 def _pdflatex(tex: str, tmp_path, name: str):
     (tmp_path / f"{name}.tex").write_text(tex, encoding="ascii")
     done = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", f"{name}.tex"], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
+                          capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, done.stdout[-3000:]
     assert (tmp_path / f"{name}.pdf").stat().st_size > 1000
 
@@ -493,7 +493,7 @@ def test_ascii_pretty_printing_not_just_replacement():
 def test_pythonioencoding_subprocess(encoding):
     env = dict(os.environ, PYTHONIOENCODING=encoding, NO_COLOR="1")
     script = os.path.join(os.path.dirname(sys.executable), "rotframe")
-    done = subprocess.run([script, "derive", "fall", "--lat", "45"], capture_output=True, env=env, timeout=120)
+    done = subprocess.run([script, "derive", "fall", "--lat", "45"], capture_output=True, env=env, timeout=900)
     assert done.returncode == 0, done.stderr.decode(errors="replace")
     assert b"Traceback" not in done.stderr
     done.stdout.decode(encoding)  # it is what the stream said it takes

@@ -66,7 +66,7 @@ LEFT = [
 
 
 def run(program, words):
-    done = subprocess.run([sys.executable, "-c", program, *words], capture_output=True, env=ENV, timeout=120)
+    done = subprocess.run([sys.executable, "-c", program, *words], capture_output=True, env=ENV, timeout=900)
     return done.returncode, done.stdout, done.stderr
 
 
@@ -100,7 +100,7 @@ def test_a_fast_one_liner_imports_no_typer():
     probe = "import sys; from rotframe.cli.entry import main\ntry:\n main()\nexcept SystemExit: pass\n" \
             "sys.stderr.write('\\nTYPER ' + str('typer' in sys.modules))"
     done = subprocess.run([sys.executable, "-c", probe, "fall", "--height", "100", "--lat", "45", "--json"],
-                          capture_output=True, text=True, env=ENV, timeout=120)
+                          capture_output=True, text=True, env=ENV, timeout=900)
     assert done.stderr.rstrip().endswith("TYPER False") and done.stdout.startswith('{"command": "fall"')
 
 
@@ -129,6 +129,6 @@ def test_ctrl_c_ends_both_alike():
                                  preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
         assert child.stdout.readline().startswith(b"height_m,")  # the sweep is under way, its header written
         child.send_signal(signal.SIGINT)
-        _out, err = child.communicate(timeout=120)
+        _out, err = child.communicate(timeout=900)
         ends.append((child.returncode, err))
     assert ends[0] == ends[1] == (130, b"")

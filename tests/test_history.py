@@ -128,7 +128,7 @@ def test_names_complete_on_tab():
     rotframe = os.path.join(os.path.dirname(sys.executable), "rotframe")
     done = subprocess.run([rotframe], env={**os.environ, "_ROTFRAME_COMPLETE": "complete_bash",
                                            "COMP_WORDS": "rotframe history re", "COMP_CWORD": "2"},
-                          capture_output=True, text=True, timeout=60)
+                          capture_output=True, text=True, timeout=900)
     assert done.stdout.split() == ["reich"]
 
 

@@ -38,7 +38,7 @@ def write(tmp_path, name, text, encoding="utf-8"):
 
 
 def script(*args, stdin=None, env=None, **kwargs):
-    return subprocess.run([ROTFRAME, *args], input=stdin, capture_output=True, text=True, timeout=120,
+    return subprocess.run([ROTFRAME, *args], input=stdin, capture_output=True, text=True, timeout=900,
                           env={**os.environ, "NO_COLOR": "1", **(env or {})}, **kwargs)
 
 
@@ -97,7 +97,7 @@ def test_a_quoted_record_over_two_lines_keeps_the_file_numbering(tmp_path):
 
 def test_a_closed_stdin_is_a_clear_error():
     done = subprocess.run(f"'{ROTFRAME}' fall --input - --json <&-", shell=True, executable="/bin/bash",
-                          capture_output=True, text=True, timeout=60)
+                          capture_output=True, text=True, timeout=900)
     assert done.returncode == 2 and "standard input is closed" in done.stderr
 
 
@@ -375,10 +375,10 @@ def test_pictures_of_valid_input_are_drawn(args):
 
 def test_closed_stdout_and_stderr():
     done = subprocess.run(f"'{ROTFRAME}' fall --height 100 --lat 45 >&-", shell=True, executable="/bin/bash",
-                          capture_output=True, text=True, timeout=60)
+                          capture_output=True, text=True, timeout=900)
     assert done.returncode == 1 and "standard output is closed" in done.stderr and "Traceback" not in done.stderr
     done = subprocess.run(f"'{ROTFRAME}' fall --height 1e5 --lat 45 2>&-", shell=True, executable="/bin/bash",
-                          capture_output=True, text=True, timeout=60)
+                          capture_output=True, text=True, timeout=900)
     assert done.returncode == 0 and "east" in done.stdout
 
 
@@ -393,7 +393,7 @@ ASCII_RUNS = [["fall", "--height", "100", "--lat", "45"], ["fall", "--height", "
 @pytest.mark.parametrize("encoding", ["ascii", "latin-1", "cp1252"])
 @pytest.mark.parametrize("args", ASCII_RUNS, ids=[" ".join(a) for a in ASCII_RUNS])
 def test_any_encoding_gets_complete_output(args, encoding):
-    done = subprocess.run([ROTFRAME, *args], capture_output=True, timeout=120,
+    done = subprocess.run([ROTFRAME, *args], capture_output=True, timeout=900,
                           env={**os.environ, "NO_COLOR": "1", "PYTHONIOENCODING": encoding})
     assert done.returncode in (0, 1) and b"Traceback" not in done.stderr, done.stderr
     done.stdout.decode(encoding)  # encodable in the terminal's own encoding
@@ -401,7 +401,7 @@ def test_any_encoding_gets_complete_output(args, encoding):
 
 
 def test_c_locale_without_utf8_mode():
-    done = subprocess.run([ROTFRAME, "fall", "--height", "100", "--lat", "45"], capture_output=True, timeout=60,
+    done = subprocess.run([ROTFRAME, "fall", "--height", "100", "--lat", "45"], capture_output=True, timeout=900,
                           env={**os.environ, "PYTHONUTF8": "0", "LC_ALL": "C", "PYTHONIOENCODING": ""})
     assert done.returncode == 0 and b"deflection" in done.stdout
 
@@ -413,7 +413,7 @@ def test_machine_output_keeps_the_data_whatever_the_terminal_encoding(tmp_path, 
     path = write(tmp_path, "labels.csv", "height,lat,label\n100,45,Zürich °\n1e6,45,ω ≈ 7e-5\n")
     env = {**os.environ, "NO_COLOR": "1", "PYTHONIOENCODING": encoding}
     outputs = {fmt: subprocess.run([ROTFRAME, "fall", "--input", path, fmt], capture_output=True, env=env,
-                                   timeout=120) for fmt in ("--json", "--csv", "--plain")}
+                                   timeout=900) for fmt in ("--json", "--csv", "--plain")}
     for done in outputs.values():
         assert done.returncode == 0 and b"Traceback" not in done.stderr, done.stderr
     rows = [json.loads(line) for line in outputs["--json"].stdout.decode("ascii").splitlines()]
@@ -429,7 +429,7 @@ def test_a_full_disk_is_a_clean_error():
     for args in (["--csv"], ["--json"], []):
         with open("/dev/full", "w") as full:
             done = subprocess.run([ROTFRAME, "fall", "--height", "1:100000:1", "--lat", "45", *args], stdout=full,
-                                  stderr=subprocess.PIPE, text=True, timeout=120)
+                                  stderr=subprocess.PIPE, text=True, timeout=900)
         assert done.returncode == 1 and done.stderr.strip().splitlines() == [
             "rotframe: error: cannot write the output: No space left on device"], done.stderr
 

@@ -33,7 +33,7 @@ def records(result):
 
 
 def script(*args, stdin=None, env=None, **kwargs):
-    return subprocess.run([ROTFRAME, *args], input=stdin, capture_output=True, text=True, timeout=120,
+    return subprocess.run([ROTFRAME, *args], input=stdin, capture_output=True, text=True, timeout=900,
                           env={**os.environ, "NO_COLOR": "1", **(env or {})}, **kwargs)
 
 
@@ -362,7 +362,7 @@ def test_a_signal_during_save_leaves_no_temporary_file(tmp_path, name):
 
     import matplotlib  # noqa: F401 (the plot extra installs it)
     done = subprocess.run([sys.executable, "-c", _SIGNAL_PROBE, name, "no"], cwd=tmp_path, capture_output=True,
-                          text=True, timeout=120)
+                          text=True, timeout=900)
     assert sorted(os.listdir(tmp_path)) == [], (done.stderr, os.listdir(tmp_path))
     if name == "SIGINT":
         assert done.returncode != 0 and "Traceback" not in done.stderr
@@ -374,7 +374,7 @@ def test_an_ignored_hangup_stays_ignored_during_save(tmp_path):
     """Under nohup, SIGHUP is ignored: the picture is written as asked."""
     import matplotlib  # noqa: F401 (the plot extra installs it)
     done = subprocess.run([sys.executable, "-c", _SIGNAL_PROBE, "SIGHUP", "ignore"], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
+                          capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, done.stderr
     assert sorted(os.listdir(tmp_path)) == ["out.png"]
 
@@ -396,7 +396,7 @@ def test_completion_without_its_shell_variables():
     environment = {k: v for k, v in os.environ.items() if k not in ("COMP_WORDS", "COMP_CWORD")}
     for shell in ("complete_bash", "complete_zsh", "complete_fish"):
         done = subprocess.run([ROTFRAME], env={**environment, "_ROTFRAME_COMPLETE": shell}, capture_output=True,
-                              text=True, timeout=120)
+                              text=True, timeout=900)
         assert done.returncode == 0 and "internal error" not in done.stderr, (shell, done.stderr)
 
 

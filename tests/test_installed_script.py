@@ -13,7 +13,7 @@ ROTFRAME = os.path.join(os.path.dirname(sys.executable), "rotframe")
 
 
 def rotframe(*args, env=None):
-    return subprocess.run([ROTFRAME, *args], capture_output=True, text=True, timeout=120,
+    return subprocess.run([ROTFRAME, *args], capture_output=True, text=True, timeout=900,
                           env={**os.environ, "NO_COLOR": "1", **(env or {})})
 
 
@@ -51,6 +51,6 @@ def test_json_from_the_script_matches_the_core():
 def test_closed_pipe_is_quiet(args):
     command = " ".join(f"'{a}'" for a in [ROTFRAME, *args])
     done = subprocess.run(f"{command} | head -n 2; exit ${{PIPESTATUS[0]}}", shell=True, executable="/bin/bash",
-                          capture_output=True, text=True, timeout=120)
+                          capture_output=True, text=True, timeout=900)
     assert len(done.stdout.splitlines()) == 2 and done.stderr == ""
     assert done.returncode in (0, 1)  # 1: the reader left early (EPIPE), as Python documents

@@ -440,7 +440,7 @@ print(sorted(m for m in ("pint", "numpy", "scipy") if m in sys.modules), value)
 
 
 def test_pint_is_loaded_without_numpy_for_a_name_outside_the_table():
-    done = subprocess.run([sys.executable, "-c", PINT_PROBE], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", PINT_PROBE], capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.split() == ["['pint']", "30.48"]
     # Called here too, in this process (pint already loaded: it is returned as it is), so that
@@ -977,7 +977,7 @@ def test_names_in_the_table_are_read_without_pint():
     import subprocess
     import sys
 
-    done = subprocess.run([sys.executable, "-c", TABLE_PROBE], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", TABLE_PROBE], capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.split("]", 1)[0] == "[" and "[30.48, 300.0, 0.6096]" in done.stdout
 

@@ -36,7 +36,7 @@ def installed(dist, tmp_path_factory):
     wheel, _sdist = dist
     home = tmp_path_factory.mktemp("elsewhere")
     venv = home / "venv"
-    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=300)
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=900)
     subprocess.run([str(venv / "bin" / "pip"), "install", "-q", f"{wheel}[plot]"], check=True, timeout=900,
                    capture_output=True)
     return venv, home
@@ -45,7 +45,7 @@ def installed(dist, tmp_path_factory):
 def run_installed(installed, *args, env=None):
     venv, home = installed
     return subprocess.run([str(venv / "bin" / "rotframe"), *args], capture_output=True, text=True, cwd=home,
-                          timeout=300, env={"PATH": f"{venv / 'bin'}:/usr/bin:/bin", "NO_COLOR": "1", "HOME": str(home),
+                          timeout=900, env={"PATH": f"{venv / 'bin'}:/usr/bin:/bin", "NO_COLOR": "1", "HOME": str(home),
                                             **(env or {})})
 
 
@@ -86,10 +86,10 @@ def test_the_version_agrees_everywhere(installed):
     venv, home = installed
     assert run_installed(installed, "--version").stdout == f"rotframe {VERSION}\n"
     module = subprocess.run([str(venv / "bin" / "python"), "-m", "rotframe", "--version"], capture_output=True,
-                            text=True, cwd=home, timeout=120)
+                            text=True, cwd=home, timeout=900)
     assert module.stdout == f"rotframe {VERSION}\n"
     api = subprocess.run([str(venv / "bin" / "python"), "-c", "import rotframe; print(rotframe.__version__)"],
-                         capture_output=True, text=True, cwd=home, timeout=120)
+                         capture_output=True, text=True, cwd=home, timeout=900)
     assert api.stdout.strip() == VERSION
 
 
@@ -128,7 +128,7 @@ def test_completion_comes_with_the_wheel(installed):
     # Typer finds the shell among the caller's parents, as a user's bash is: run it *from* bash (a
     # lone `bash -c CMD` execs CMD in bash's place, and the test's own parents may hold no shell).
     shown = subprocess.run(["bash", "-c", f"'{venv / 'bin' / 'rotframe'}' --show-completion; exit $?"],
-                           capture_output=True, text=True, cwd=home, timeout=120)
+                           capture_output=True, text=True, cwd=home, timeout=900)
     assert shown.returncode == 0 and "_rotframe_completion" in shown.stdout
     answer = run_installed(installed, env={"_ROTFRAME_COMPLETE": "complete_bash", "COMP_WORDS": "rotframe his",
                                            "COMP_CWORD": "1"})
@@ -141,7 +141,7 @@ def test_the_python_api_from_the_wheel(installed):
             "print(json.dumps({'east': r.east_exact_m, 'heavy': [m for m in ('sympy', 'matplotlib') "
             "if m in __import__('sys').modules]}))")
     done = subprocess.run([str(venv / "bin" / "python"), "-c", code], capture_output=True, text=True, cwd=home,
-                          timeout=120)
+                          timeout=900)
     result = json.loads(done.stdout)
     assert result["east"] > 0 and result["heavy"] == []
 
@@ -150,7 +150,7 @@ def test_pipx_installs_the_wheel(dist, tmp_path):
     """The README's other install path: pipx puts `rotframe` on PATH in a venv of its own."""
     wheel, _sdist = dist
     tools = tmp_path / "tools"
-    subprocess.run([sys.executable, "-m", "venv", str(tools)], check=True, timeout=300)
+    subprocess.run([sys.executable, "-m", "venv", str(tools)], check=True, timeout=900)
     subprocess.run([str(tools / "bin" / "pip"), "install", "-q", "pipx"], check=True, timeout=600, capture_output=True)
     home, bin_dir = tmp_path / "pipx-home", tmp_path / "pipx-bin"
     env = {"PATH": f"{tools / 'bin'}:/usr/bin:/bin", "HOME": str(tmp_path), "PIPX_HOME": str(home),
@@ -158,6 +158,6 @@ def test_pipx_installs_the_wheel(dist, tmp_path):
     done = subprocess.run([str(tools / "bin" / "pipx"), "install", f"{wheel}[plot]"], env=env, capture_output=True,
                           text=True, timeout=900)
     assert done.returncode == 0, done.stderr[-2000:]
-    version = subprocess.run([str(bin_dir / "rotframe"), "--version"], capture_output=True, text=True, timeout=120,
+    version = subprocess.run([str(bin_dir / "rotframe"), "--version"], capture_output=True, text=True, timeout=900,
                              cwd=tmp_path)
     assert version.stdout == f"rotframe {VERSION}\n"

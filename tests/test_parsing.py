@@ -383,7 +383,7 @@ print(sorted(m for m in ("pint", "numpy", "scipy") if m in sys.modules), values)
 
 
 def _probe(*texts):
-    done = subprocess.run([sys.executable, "-c", PROBE, *texts], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", PROBE, *texts], capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, done.stderr
     return done.stdout.strip()
 

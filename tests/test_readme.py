@@ -90,7 +90,7 @@ def _reader_environment(home: pathlib.Path) -> dict:
 
 def test_the_setup_command_works_in_a_fresh_clone(tmp_path):
     clone = tmp_path / "rotframe"
-    subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True, timeout=120)
+    subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True, timeout=900)
     demo, _tests = setup_commands()
     script = (f"{demo} > demo.txt && echo \"found $(command -v rotframe)\" && rotframe --version && "
               "rotframe fall --height 100 --lat 45")

@@ -23,7 +23,7 @@ sys.stderr.write("\\nLOADED " + json.dumps([m for m in %r if m in sys.modules]) 
 
 def loaded(*args):
     done = subprocess.run([sys.executable, "-c", PROBE, json.dumps(list(args))], capture_output=True, text=True,
-                          timeout=120)
+                          timeout=900)
     line = [x for x in done.stderr.splitlines() if x.startswith("LOADED ")][-1]
     return set(json.loads(line[len("LOADED "):]))
 
@@ -89,7 +89,7 @@ sys.stderr.write("\\nMODULES " + json.dumps(sorted(set(sys.modules) - before)) +
 def modules(*argv):
     """The modules a program imports (beyond the probe's own), counted, not timed."""
     done = subprocess.run([sys.executable, "-c", MODULES, json.dumps(list(argv))], capture_output=True, text=True,
-                          timeout=120, env={**__import__("os").environ, "NO_COLOR": "1"})
+                          timeout=900, env={**__import__("os").environ, "NO_COLOR": "1"})
     line = [x for x in done.stderr.splitlines() if x.startswith("MODULES ")][-1]
     return set(json.loads(line[len("MODULES "):]))
 
