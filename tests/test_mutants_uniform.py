@@ -1204,3 +1204,34 @@ class TestSafeStepContract:
         quadratic = f + f1 * sigma + 0.5 * f2 * sigma * sigma
         assert np.all(np.abs(r[2] - quadratic) <= 0.5 * margin * sigma * sigma + 1e-6)
         assert np.all(r[2] > 0.0)
+
+
+class TestSphereTopJustAfterTheGround:
+    """The sphere apex's search is guarded by the height above the ground (its bounds hold only
+    above it): where the path reaches the ground shortly before its top, the guard's own safe
+    steps must stop the search there (NEVER), even when the top is within the apex's last steps.
+    The 825 km planet's fast shot of TestSafeStepsEdgeCases started higher, so that it comes down
+    just before its top: 2.2 ms, 22 µs and 0.2 µs before (v_z at the landing 3.1e-2, 3.1e-4 and
+    3.1e-6 m/s, against DOP853), beside starts a little higher whose top comes first."""
+
+    V0, REST = (-1000.0, -2400.0, 300.0), (85.0, 9.8, 0.0075, 8.25e5)
+    BEFORE = (2325.1405778526982, 2326.3979017934435, 2326.4104760915475)
+    AFTER = (2326.5, 2330.0)
+
+    def test_a_landing_just_before_the_top_has_no_apex(self):
+        for z0, vz_land in zip(self.BEFORE, (3.1e-2, 3.1e-4, 3.1e-6)):
+            flight = ref_fly((0.0, 0.0, z0), self.V0, *self.REST)
+            assert flight.apex is None and flight.landing is not None
+            assert flight.landing.velocity[2] == pytest.approx(vz_land, rel=0.05)
+            top = sphere.apex((0.0, 0.0, z0), self.V0, *self.REST)
+            assert top.status == sphere.NEVER and math.isnan(top.time_s), z0
+        for z0 in self.AFTER:
+            flight = ref_fly((0.0, 0.0, z0), self.V0, *self.REST)
+            top = sphere.apex((0.0, 0.0, z0), self.V0, *self.REST)
+            assert top.status == sphere.FOUND and top.time_s == pytest.approx(flight.apex.time, rel=1e-10)
+        heights = np.array(self.BEFORE + self.AFTER)
+        tops = sphere.apex((0.0, 0.0, heights), self.V0, *self.REST)
+        assert list(tops.status) == [sphere.NEVER] * 3 + [sphere.FOUND] * 2
+        assert np.isnan(tops.time_s[:3]).all()
+        for z0, t in zip(self.AFTER, tops.time_s[3:]):
+            assert t == pytest.approx(sphere.apex((0.0, 0.0, z0), self.V0, *self.REST).time_s, rel=1e-14)
