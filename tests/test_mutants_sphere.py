@@ -810,3 +810,131 @@ class TestSphereOrbitAboveTheEquator:
         assert one.status == sphere.NEVER and math.isnan(one.time_s)
         both = sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([7950.0, 10.0]), 0.0), 0.0)
         assert list(both.status) == [sphere.NEVER, sphere.LANDED]
+
+
+# ── the bounds over a step (_Problem._step_bounds, _Problem.height_third_bound) ──────────
+
+
+def exact_fields(e, r, v):
+    """At (r, v) in the local frame of the reference Earth ``e``, from the equation of motion
+    a = −∇Φ − 2ω⃗ × v (Φ = −GM/|d| − ½ω²|n̂ × d|², d = R⃗c + r): |d|, |∇Φ|, ‖Hess Φ‖ (the
+    spectral norm), |a| and ζ''' = d³[(Φ − Φ_F)/g]/dt³ = (D³Φ[v, v, v] + 3 aᵀHv + ∇Φ·ȧ)/g,
+    ȧ = −Hv − 2ω⃗ × a (the centrifugal potential is quadratic: D³Φ is gravity's alone,
+    GM[15(d·v)³/|d|⁷ − 9|v|²(d·v)/|d|⁵])."""
+    w = e.omega * e.n_hat
+    d = e.r_c + r
+    dn = np.linalg.norm(d)
+    gm = e.gm
+    grad = -(ref.gravity_difference(e, r) - np.cross(w, np.cross(w, r)) - np.array([0.0, 0.0, e.g]))
+    hess = gm * (np.eye(3) / dn**3 - 3.0 * np.outer(d, d) / dn**5) - e.omega**2 * (np.eye(3) - np.outer(e.n_hat, e.n_hat))
+    a = -grad - 2.0 * np.cross(w, v)
+    adot = -hess @ v - 2.0 * np.cross(w, a)
+    dv = d @ v
+    third = gm * (15.0 * dv**3 / dn**7 - 9.0 * (v @ v) * dv / dn**5)
+    zeta3 = (third + 3.0 * a @ (hess @ v) + grad @ adot) / e.g
+    return dn, np.linalg.norm(grad), np.linalg.norm(hess, 2), np.linalg.norm(a), abs(zeta3)
+
+
+class TestSphereStepBounds:
+    """The landing and apex searches step with bounds that must hold over the whole step
+    [t, t + τ] while the body is above the ground (_Problem._step_bounds: the speed V, the
+    distance to the centre |d| ≥ r_lo, |∇Φ| ≤ G, ‖Hess Φ‖ ≤ h, |a| ≤ A; and
+    height_third_bound: |ζ'''| ≤ B). Checked along DOP853 flights, 41 points of each step,
+    for the steps the landing search takes and for a grid of states and steps (τ = 0, tiny,
+    long): a body falling toward the centre (|∇Φ| grows by up to hVτ), shots west and east
+    along the equator of a planet spinning near break-up (|a| = |∇Φ| + 2ω|v| west, and ‖Hess
+    Φ‖ = 2GM/|d|³ + ω² in the equator plane), a quarter-hour shot, a slow radial shot on a
+    small planet (V < 1 m/s). And where the bounds are sharp (τ = 0): on the equator, with the
+    velocity due west along the ground, every one is the true value; for a radial start
+    without rotation B is |ζ'''| exactly."""
+
+    FLIGHTS = [  # start, velocity, latitude, g, ω, R
+        ((0.0, 0.0, 1000.0), (0.0, 0.0, 0.0), 45.0, 9.80665, 7.292115e-5, 6.371e6),  # falls toward the centre
+        ((0.0, 0.0, 10.0), (0.0, -30.0, 0.0), 0.0, 1.0, 3e-3, 5e5),  # west along the equator, k/g₀ = 0.82
+        ((0.0, 0.0, 10.0), (0.0, 30.0, 2.0), 0.0, 1.0, 3e-3, 5e5),  # east
+        ((0.0, 0.0, 10.0), (20.0, 0.0, 30.0), 30.0, 1.0, 3e-3, 5e5),  # south at 30°, near break-up
+        ((0.0, 0.0, 0.0), (3000.0, -2000.0, 1500.0), -30.0, 9.80665, 7.292115e-5, 6.371e6),  # 6 minutes
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 0.05), 30.0, 0.01, 0.0, 1000.0),  # V < 1 m/s, radial, no rotation
+    ]
+
+    @staticmethod
+    def worst_over(flight, t, tau):
+        """The extremes over [t, t + τ] (cut at the landing) of |v|, |d|, |∇Φ|, ‖H‖, |a|, |ζ'''|."""
+        end = min(t + tau, flight.landing.time)
+        worst = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])
+        for s in np.linspace(t, end, 41) if end > t else [t]:
+            v = flight.v0 - np.array([0.0, 0.0, flight.earth.g * s]) + flight.solution.sol(s)[3:]
+            dn, grad, hess, acc, zeta3 = exact_fields(flight.earth, flight.position(s), v)
+            worst = np.array([max(worst[0], np.linalg.norm(v)), min(worst[1], dn), max(worst[2], grad),
+                              max(worst[3], hess), max(worst[4], acc), max(worst[5], zeta3)])
+        return worst
+
+    @staticmethod
+    def assert_bounds(problem, st, tau, worst):
+        speed, r_lo, grad, h, acc = problem._step_bounds(st, tau)
+        third = problem.height_third_bound(st, tau)
+        tol = 1e-10  # the DOP853 flight's own precision; the bounds' slack is far larger or exact
+        assert worst[0] <= speed * (1 + tol)
+        assert worst[1] >= r_lo * (1 - tol)
+        assert worst[2] <= grad * (1 + tol)
+        assert worst[3] <= h * (1 + tol)
+        assert worst[4] <= acc * (1 + tol)
+        assert worst[5] <= third * (1 + tol)
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", FLIGHTS)
+    def test_they_hold_over_a_grid_of_states_and_steps(self, start, velocity, lat, g, w, radius):
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        problem = sphere._Inputs(start, velocity, lat, g, w, radius).problem()
+        landed = flight.landing.time
+        for fraction in (0.0, 0.3, 0.7, 0.95):
+            t = fraction * landed
+            st = problem.start("landing") if t == 0 else problem.state(problem.chi_at(t), need=("height",))
+            for tau in (0.0, 1e-6 * landed, 1e-2 * landed, 0.3 * landed, 2.0 * landed):
+                self.assert_bounds(problem, st, tau, self.worst_over(flight, t, tau))
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", FLIGHTS)
+    def test_they_hold_over_the_steps_the_landing_search_takes(self, monkeypatch, start, velocity, lat, g, w,
+                                                                radius):
+        calls = []
+        original = sphere._Problem.height_third_bound
+
+        def recording(self, st, tau):
+            calls.append((st, float(tau)))
+            return original(self, st, tau)
+
+        monkeypatch.setattr(sphere._Problem, "height_third_bound", recording)
+        down = sphere.landing(start, velocity, lat, g, w, radius)
+        monkeypatch.undo()
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        assert down.time_s == pytest.approx(flight.landing.time, rel=1e-11)
+        problem = sphere._Inputs(start, velocity, lat, g, w, radius).problem()
+        assert calls
+        for st, tau in calls[:: max(1, len(calls) // 40)]:
+            self.assert_bounds(problem, st, tau, self.worst_over(flight, float(st.t), tau))
+
+    @pytest.mark.parametrize("speed, g, w, radius", [(30.0, 1.0, 3e-3, 5e5), (100.0, 9.80665, 7.292115e-5, 6.371e6),
+                                                     (0.5, 0.01, 1e-3, 1000.0)])
+    def test_on_the_equator_due_west_they_are_sharp(self, speed, g, w, radius):
+        # At F on the equator (d̂ ⊥ n̂) with v due west: ∇Φ = g ẑ, −2ω⃗ × v = −2ωV ẑ (along −∇Φ:
+        # |a| = g + 2ωV), and the radial direction, in the equator plane, is H's eigenvector of
+        # eigenvalue −2GM/R³ − ω²: every bound at τ = 0 is the true value.
+        e = ref.earth(0.0, g, w, radius)
+        problem = sphere._Inputs((0.0, 0.0, 0.0), (0.0, -speed, 0.0), 0.0, g, w, radius).problem()
+        got = problem._step_bounds(problem.start("landing"), 0.0)
+        dn, grad, hess, acc, _ = exact_fields(e, np.zeros(3), np.array([0.0, -speed, 0.0]))
+        assert acc == pytest.approx(g + 2.0 * w * speed, rel=1e-14)
+        assert hess == pytest.approx(2.0 * e.gm / radius**3 + w * w, rel=1e-14)
+        for bound, exact in zip(got, (speed, dn, grad, hess, acc)):
+            assert bound == pytest.approx(exact, rel=1e-12)
+
+    @pytest.mark.parametrize("speed, g, radius", [(3000.0, 9.80665, 6.371e6), (10.0, 9.80665, 6.371e6),
+                                                  (4.0, 0.01, 1000.0), (0.05, 0.01, 1000.0)])
+    def test_the_third_bound_is_sharp_for_a_radial_start_without_rotation(self, speed, g, radius):
+        # Radial motion in 1/r gravity: Φ(r(t))''' = Φ'''ṙ³ + 3Φ''ṙr̈ + Φ'r⃛ with Φ' = GM/r²,
+        # Φ'' = −2GM/r³, Φ''' = 6GM/r⁴, r̈ = −GM/r², r⃛ = 2GM ṙ/r³: ζ''' = (6GM ṙ³/r⁴ + 8(GM)²ṙ/r⁵)/g —
+        # the bound at the start over a step of zero (ω = 0, on the ground).
+        problem = sphere._Inputs((0.0, 0.0, 0.0), (0.0, 0.0, speed), 45.0, g, 0.0, radius).problem()
+        bound = problem.height_third_bound(problem.start("landing"), 0.0)
+        gm = g * radius * radius
+        assert bound == pytest.approx((6.0 * gm * speed**3 / radius**4 + 8.0 * gm * gm * speed / radius**5) / g,
+                                      rel=1e-11)
