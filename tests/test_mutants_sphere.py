@@ -179,6 +179,21 @@ class TestSphereChunks:
             sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, vz), 45.0)
         assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (20000,)
 
+    def test_with_outside_ok_starts_below_the_ground_in_later_chunks_are_a_status(self):
+        # outside_ok holds in every chunk (kills `_run_55`, the chunks solved without it): the
+        # starts below the ground in chunks 2 and 3 are OUTSIDE, the rest land as a small array's.
+        z = np.linspace(1.0, 100.0, 40000)
+        z[[20000, 39999]] = -1.0, -3.0
+        big = sphere.landing((0.0, 0.0, z.reshape(200, 200)), (1.0, 0.0, 0.0), 45.0, outside_ok=True)
+        assert big.status.shape == (200, 200) and big.status.dtype == np.int8
+        status = big.status.ravel()
+        assert list(status[[20000, 39999]]) == [sphere.OUTSIDE, sphere.OUTSIDE]
+        assert np.count_nonzero(status == sphere.LANDED) == 39998
+        small = sphere.landing((0.0, 0.0, z[[0, 19999, 30000]]), (1.0, 0.0, 0.0), 45.0)
+        assert np.array_equal(big.time_s.ravel()[[0, 19999, 30000]], small.time_s)
+        assert all(math.isnan(big.time_s.ravel()[i]) and math.isnan(big.position_m[0].ravel()[i])
+                   for i in (20000, 39999))
+
 
 class TestSphereStartErrorsScalar:
     def test_a_start_on_the_ground_moving_down_names_its_velocity(self):
