@@ -942,6 +942,16 @@ class TestSphereStepBounds:
         for bound, exact in zip(got, (speed, dn, grad, hess, acc)):
             assert bound == pytest.approx(exact, rel=1e-12)
 
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", FLIGHTS)
+    def test_the_speed_bound_is_the_speed_on_reaching_the_ground(self, start, velocity, lat, g, w, radius):
+        # Jacobi's integral ½|v|² + Φ is conserved in the turning frame, so |v|² = |v₀|² + 2g(ζ₀ − ζ):
+        # largest, √(|v₀|² + 2gζ₀), where the body reaches the ground — V itself (kills `_derive_297`,
+        # 3gζ₀ for 2gζ₀).
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        problem = sphere._Inputs(start, velocity, lat, g, w, radius).problem()
+        speed = problem._step_bounds(problem.start("landing"), 0.0)[0]
+        assert speed == pytest.approx(np.linalg.norm(flight.landing.velocity), rel=1e-10)
+
     @pytest.mark.parametrize("speed, g, radius", [(3000.0, 9.80665, 6.371e6), (10.0, 9.80665, 6.371e6),
                                                   (4.0, 0.01, 1000.0), (0.05, 0.01, 1000.0)])
     def test_the_third_bound_is_sharp_for_a_radial_start_without_rotation(self, speed, g, radius):
@@ -953,3 +963,36 @@ class TestSphereStepBounds:
         gm = g * radius * radius
         assert bound == pytest.approx((6.0 * gm * speed**3 / radius**4 + 8.0 * gm * gm * speed / radius**5) / g,
                                       rel=1e-11)
+
+
+class TestSphereLandingsOnTheGround:
+    """Where the search says the body lands, it is on the level ground: the reference's level
+    height (Φ − Φ_F)/g of the landing point (tests/reference_sphere.py, the site at 40 digits)
+    is zero within what the search resolves — its zero lies within 2 EPS·t of the time it
+    gives, i.e. 2 EPS·t·|v| of height — for a 28-hour orbit, quarter-hour and 88-minute flights,
+    a 300 km flight near break-up and a hop, floats and arrays (the landings lie within
+    1e-9 m). The height's second derivative ζ'' steers the search's steps and its stop:
+    mutants that spoil its |v|² or its radial term leave landings off the ground by far more
+    (`_derivatives_195`: 2 mm after the orbit, 1.4 µm after 6 minutes; `_derivatives_223`:
+    1.2 µm near break-up, 7 nm after 6 minutes)."""
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", [
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 10800.0), 0.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), 90.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), -40.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.0), (5000.0, 3000.0, 2000.0), 20.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 10.0), (0.0, 7798.812022219852, 136.12877021081138), 30.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.0), (3000.0, -2000.0, 1500.0), -30.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 10.0), (20.0, 0.0, 30.0), 30.0, 1.0, 3e-3, 5e5),
+        ((0.0, 0.0, 0.0), (389.524, -1104.586, 700.948), 60.0, 2.0, 3e-3, 5e5),
+    ])
+    def test_the_landing_point_is_on_the_ground(self, start, velocity, lat, g, w, radius):
+        e = ref.earth(lat, g, w, radius)
+        pair = tuple(np.array([v, 0.5 * v]) for v in velocity)
+        for down in (sphere.landing(start, velocity, lat, g, w, radius), sphere.landing(start, pair, lat, g, w, radius)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            t = float(np.ravel(down.time_s)[0])
+            r = np.array([float(np.ravel(p)[0]) for p in down.position_m])
+            _, v = sphere.state_at(t, start, velocity, lat, g, w, radius)
+            resolved = 2.0 * np.finfo(float).eps * t * np.linalg.norm(v)
+            assert abs(ref.level_height(e, r)) <= resolved + 1e-9
