@@ -996,3 +996,75 @@ class TestSphereLandingsOnTheGround:
             _, v = sphere.state_at(t, start, velocity, lat, g, w, radius)
             resolved = 2.0 * np.finfo(float).eps * t * np.linalg.norm(v)
             assert abs(ref.level_height(e, r)) <= resolved + 1e-9
+
+
+class TestSphereHeightsOfPoints:
+    """sphere.height: the level height (Φ − Φ_F)/g of points in every direction — south, east,
+    both at once, below F's horizon, 1 m to 1 000 km away — against the reference's
+    (tests/reference_sphere.py: the site at 40 digits, the potential without cancellation), on
+    the Earth, at its pole, and on a planet near break-up at its equator and at −60° (where
+    the plumb line's tilt ε is large), floats and one array: to 1e-12 (kills `_Problem.height`
+    7, 19, 21–23 and `_Problem._radial` 5, 8, 9, 17, 19: |r|², r̂·r or |n̂ × r|² short of a
+    component or mixing two)."""
+
+    POINTS = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (3.0, -4.0, 2.0), (1e5, 0.0, 0.0), (0.0, -1e5, 500.0),
+              (-3e5, 2e5, -1e4), (1e6, 1e6, 1e6)]
+
+    @pytest.mark.parametrize("lat, g, w, radius", [(45.0, 9.80665, 7.292115e-5, 6.371e6),
+                                                   (90.0, 9.80665, 7.292115e-5, 6.371e6),
+                                                   (0.0, 1.0, 3e-3, 5e5), (-60.0, 2.0, 3e-3, 5e5)])
+    def test_heights_as_the_reference(self, lat, g, w, radius):
+        e = ref.earth(lat, g, w, radius)
+        many = sphere.height(tuple(np.array(c) for c in zip(*self.POINTS)), lat, g, w, radius)
+        for point, in_array in zip(self.POINTS, many):
+            want = ref.level_height(e, np.array(point))
+            tol = 1e-12 * abs(want) + 1e-15 * np.linalg.norm(point)
+            assert abs(sphere.height(point, lat, g, w, radius) - want) <= tol
+            assert abs(in_array - want) <= tol
+
+
+class TestSphereNonFiniteStarts:
+    """A start that is not finite is refused, naming the option it came in (kills
+    `_Inputs.__init___23`, the name dropped)."""
+
+    @pytest.mark.parametrize("position, velocity, name", [
+        ((math.nan, 0.0, 10.0), (0.0, 0.0, 1.0), "position_m"),
+        ((0.0, 0.0, math.inf), (0.0, 0.0, 1.0), "position_m"),
+        ((0.0, 0.0, 10.0), (0.0, math.nan, 1.0), "velocity_m_s"),
+        ((0.0, 0.0, np.array([10.0, math.nan])), (0.0, 0.0, 1.0), "position_m"),
+    ])
+    def test_the_option_is_named(self, position, velocity, name):
+        for solve in (sphere.landing, sphere.apex):
+            with pytest.raises(InvalidInput) as info:
+                solve(position, velocity, 45.0)
+            assert info.value.parameter == name
+
+
+class TestSphereOrbitDippingUnderTheEquator:
+    """Due east from 10 m above the equator of the turning Earth, at the speed (from vis-viva,
+    mpmath) whose Kepler orbit's periapsis, half an orbit on, lies 3 mm inside the ground (the
+    equator's circle of radius R): it lands, 42 minutes later, where DOP853 lands it (steps of
+    at most 10 s, not to step over the 56 s the orbit spends below the ground; the crossing is
+    so shallow, ζ' ≈ 2e-4 m/s, that the flight's 1e-12 puts its time only to ~1e-7). The
+    shortcut "the periapsis stays up" must not fire: Φ there, −GM/p − ½ω²p², is 3 mm·g below
+    Φ_F, inside the 1e-9 |Φ_F| (6 mm) band that the shortcut must clear upward (kills
+    `_derive` 441, 444, 445: the centrifugal term of Φ at p flipped or lost; 455: the band
+    turned downward)."""
+
+    G, W, R = 9.80665, 7.292115e-5, 6.371e6
+
+    def speed(self, dip):
+        with mpmath.workdps(40):
+            gm = (mpmath.mpf(self.G) + mpmath.mpf(self.W) ** 2 * self.R) * mpmath.mpf(self.R) ** 2
+            apo, peri = mpmath.mpf(self.R) + 10, mpmath.mpf(self.R) - mpmath.mpf(dip)
+            x = 2 * (peri / apo) / (1 + peri / apo)  # apo·v²/GM at the apoapsis
+            return float(mpmath.sqrt(x * gm / apo) - mpmath.mpf(self.W) * apo)  # less the ground's speed
+
+    def test_it_lands(self):
+        v = self.speed(0.003)
+        flight = ref.fly([0.0, 0.0, 10.0], [0.0, v, 0.0], 0.0, self.G, self.W, t_max=3000.0, max_step=10.0)
+        assert flight.landing is not None
+        for down in (sphere.landing((0.0, 0.0, 10.0), (0.0, v, 0.0), 0.0),
+                     sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([v, 10.0]), 0.0), 0.0)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-7)
