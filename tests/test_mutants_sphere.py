@@ -1068,3 +1068,22 @@ class TestSphereOrbitDippingUnderTheEquator:
                      sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([v, 10.0]), 0.0), 0.0)):
             assert int(np.ravel(down.status)[0]) == sphere.LANDED
             assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-7)
+
+
+class TestSphereSingleComponentsInArrays:
+    """Components given as plain numbers (1.0, 0, 2) next to arrays are each case's value, not
+    only plain zeros skipped: every lane lands as its float case does, and as DOP853 (kills
+    `_Inputs.__init___47`, a plain 1 taken for a zero)."""
+
+    def test_each_lane_as_its_float_case(self):
+        z = np.array([10.0, 20.0])
+        for velocity in ((1.0, 0, 2.0), (0.0, 1.0, 1.0), (1, 1, 0.0)):
+            many = sphere.landing((0.0, 0.0, z), velocity, 45.0)
+            for i, height in enumerate(z):
+                one = sphere.landing((0.0, 0.0, float(height)), tuple(float(v) for v in velocity), 45.0)
+                assert many.time_s[i] == pytest.approx(one.time_s, rel=1e-14)
+                for k in range(3):
+                    assert many.position_m[k][i] == pytest.approx(one.position_m[k], rel=1e-12, abs=1e-12)
+        flight = ref.fly([0.0, 0.0, 10.0], [1.0, 0.0, 2.0], 45.0, 9.80665, 7.292115e-5)
+        many = sphere.landing((0.0, 0.0, z), (1.0, 0, 2.0), 45.0)
+        assert many.position_m[0][0] == pytest.approx(flight.landing.position[0], rel=1e-10)
