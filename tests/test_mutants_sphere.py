@@ -179,6 +179,21 @@ class TestSphereChunks:
             sphere.apex((0.0, 0.0, 10.0), (0.0, 0.0, vz), 45.0)
         assert info.value.parameter == "velocity_m_s" and info.value.value == 0.0 and info.value.index == (20000,)
 
+    def test_with_outside_ok_starts_below_the_ground_in_later_chunks_are_a_status(self):
+        # outside_ok holds in every chunk (kills `_run_55`, the chunks solved without it): the
+        # starts below the ground in chunks 2 and 3 are OUTSIDE, the rest land as a small array's.
+        z = np.linspace(1.0, 100.0, 40000)
+        z[[20000, 39999]] = -1.0, -3.0
+        big = sphere.landing((0.0, 0.0, z.reshape(200, 200)), (1.0, 0.0, 0.0), 45.0, outside_ok=True)
+        assert big.status.shape == (200, 200) and big.status.dtype == np.int8
+        status = big.status.ravel()
+        assert list(status[[20000, 39999]]) == [sphere.OUTSIDE, sphere.OUTSIDE]
+        assert np.count_nonzero(status == sphere.LANDED) == 39998
+        small = sphere.landing((0.0, 0.0, z[[0, 19999, 30000]]), (1.0, 0.0, 0.0), 45.0)
+        assert np.array_equal(big.time_s.ravel()[[0, 19999, 30000]], small.time_s)
+        assert all(math.isnan(big.time_s.ravel()[i]) and math.isnan(big.position_m[0].ravel()[i])
+                   for i in (20000, 39999))
+
 
 class TestSphereStartErrorsScalar:
     def test_a_start_on_the_ground_moving_down_names_its_velocity(self):
@@ -810,3 +825,265 @@ class TestSphereOrbitAboveTheEquator:
         assert one.status == sphere.NEVER and math.isnan(one.time_s)
         both = sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([7950.0, 10.0]), 0.0), 0.0)
         assert list(both.status) == [sphere.NEVER, sphere.LANDED]
+
+
+# ── the bounds over a step (_Problem._step_bounds, _Problem.height_third_bound) ──────────
+
+
+def exact_fields(e, r, v):
+    """At (r, v) in the local frame of the reference Earth ``e``, from the equation of motion
+    a = −∇Φ − 2ω⃗ × v (Φ = −GM/|d| − ½ω²|n̂ × d|², d = R⃗c + r): |d|, |∇Φ|, ‖Hess Φ‖ (the
+    spectral norm), |a| and ζ''' = d³[(Φ − Φ_F)/g]/dt³ = (D³Φ[v, v, v] + 3 aᵀHv + ∇Φ·ȧ)/g,
+    ȧ = −Hv − 2ω⃗ × a (the centrifugal potential is quadratic: D³Φ is gravity's alone,
+    GM[15(d·v)³/|d|⁷ − 9|v|²(d·v)/|d|⁵])."""
+    w = e.omega * e.n_hat
+    d = e.r_c + r
+    dn = np.linalg.norm(d)
+    gm = e.gm
+    grad = -(ref.gravity_difference(e, r) - np.cross(w, np.cross(w, r)) - np.array([0.0, 0.0, e.g]))
+    hess = gm * (np.eye(3) / dn**3 - 3.0 * np.outer(d, d) / dn**5) - e.omega**2 * (np.eye(3) - np.outer(e.n_hat, e.n_hat))
+    a = -grad - 2.0 * np.cross(w, v)
+    adot = -hess @ v - 2.0 * np.cross(w, a)
+    dv = d @ v
+    third = gm * (15.0 * dv**3 / dn**7 - 9.0 * (v @ v) * dv / dn**5)
+    zeta3 = (third + 3.0 * a @ (hess @ v) + grad @ adot) / e.g
+    return dn, np.linalg.norm(grad), np.linalg.norm(hess, 2), np.linalg.norm(a), abs(zeta3)
+
+
+class TestSphereStepBounds:
+    """The landing and apex searches step with bounds that must hold over the whole step
+    [t, t + τ] while the body is above the ground (_Problem._step_bounds: the speed V, the
+    distance to the centre |d| ≥ r_lo, |∇Φ| ≤ G, ‖Hess Φ‖ ≤ h, |a| ≤ A; and
+    height_third_bound: |ζ'''| ≤ B). Checked along DOP853 flights, 41 points of each step,
+    for the steps the landing search takes and for a grid of states and steps (τ = 0, tiny,
+    long): a body falling toward the centre (|∇Φ| grows by up to hVτ), shots west and east
+    along the equator of a planet spinning near break-up (|a| = |∇Φ| + 2ω|v| west, and ‖Hess
+    Φ‖ = 2GM/|d|³ + ω² in the equator plane), a quarter-hour shot, a slow radial shot on a
+    small planet (V < 1 m/s). And where the bounds are sharp (τ = 0): on the equator, with the
+    velocity due west along the ground, every one is the true value; for a radial start
+    without rotation B is |ζ'''| exactly."""
+
+    FLIGHTS = [  # start, velocity, latitude, g, ω, R
+        ((0.0, 0.0, 1000.0), (0.0, 0.0, 0.0), 45.0, 9.80665, 7.292115e-5, 6.371e6),  # falls toward the centre
+        ((0.0, 0.0, 10.0), (0.0, -30.0, 0.0), 0.0, 1.0, 3e-3, 5e5),  # west along the equator, k/g₀ = 0.82
+        ((0.0, 0.0, 10.0), (0.0, 30.0, 2.0), 0.0, 1.0, 3e-3, 5e5),  # east
+        ((0.0, 0.0, 10.0), (20.0, 0.0, 30.0), 30.0, 1.0, 3e-3, 5e5),  # south at 30°, near break-up
+        ((0.0, 0.0, 0.0), (3000.0, -2000.0, 1500.0), -30.0, 9.80665, 7.292115e-5, 6.371e6),  # 6 minutes
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 0.05), 30.0, 0.01, 0.0, 1000.0),  # V < 1 m/s, radial, no rotation
+    ]
+
+    @staticmethod
+    def worst_over(flight, t, tau):
+        """The extremes over [t, t + τ] (cut at the landing) of |v|, |d|, |∇Φ|, ‖H‖, |a|, |ζ'''|."""
+        end = min(t + tau, flight.landing.time)
+        worst = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])
+        for s in np.linspace(t, end, 41) if end > t else [t]:
+            v = flight.v0 - np.array([0.0, 0.0, flight.earth.g * s]) + flight.solution.sol(s)[3:]
+            dn, grad, hess, acc, zeta3 = exact_fields(flight.earth, flight.position(s), v)
+            worst = np.array([max(worst[0], np.linalg.norm(v)), min(worst[1], dn), max(worst[2], grad),
+                              max(worst[3], hess), max(worst[4], acc), max(worst[5], zeta3)])
+        return worst
+
+    @staticmethod
+    def assert_bounds(problem, st, tau, worst):
+        speed, r_lo, grad, h, acc = problem._step_bounds(st, tau)
+        third = problem.height_third_bound(st, tau)
+        tol = 1e-10  # the DOP853 flight's own precision; the bounds' slack is far larger or exact
+        assert worst[0] <= speed * (1 + tol)
+        assert worst[1] >= r_lo * (1 - tol)
+        assert worst[2] <= grad * (1 + tol)
+        assert worst[3] <= h * (1 + tol)
+        assert worst[4] <= acc * (1 + tol)
+        assert worst[5] <= third * (1 + tol)
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", FLIGHTS)
+    def test_they_hold_over_a_grid_of_states_and_steps(self, start, velocity, lat, g, w, radius):
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        problem = sphere._Inputs(start, velocity, lat, g, w, radius).problem()
+        landed = flight.landing.time
+        for fraction in (0.0, 0.3, 0.7, 0.95):
+            t = fraction * landed
+            st = problem.start("landing") if t == 0 else problem.state(problem.chi_at(t), need=("height",))
+            for tau in (0.0, 1e-6 * landed, 1e-2 * landed, 0.3 * landed, 2.0 * landed):
+                self.assert_bounds(problem, st, tau, self.worst_over(flight, t, tau))
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", FLIGHTS)
+    def test_they_hold_over_the_steps_the_landing_search_takes(self, monkeypatch, start, velocity, lat, g, w,
+                                                                radius):
+        calls = []
+        original = sphere._Problem.height_third_bound
+
+        def recording(self, st, tau):
+            calls.append((st, float(tau)))
+            return original(self, st, tau)
+
+        monkeypatch.setattr(sphere._Problem, "height_third_bound", recording)
+        down = sphere.landing(start, velocity, lat, g, w, radius)
+        monkeypatch.undo()
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        assert down.time_s == pytest.approx(flight.landing.time, rel=1e-11)
+        problem = sphere._Inputs(start, velocity, lat, g, w, radius).problem()
+        assert calls
+        for st, tau in calls[:: max(1, len(calls) // 40)]:
+            self.assert_bounds(problem, st, tau, self.worst_over(flight, float(st.t), tau))
+
+    @pytest.mark.parametrize("speed, g, w, radius", [(30.0, 1.0, 3e-3, 5e5), (100.0, 9.80665, 7.292115e-5, 6.371e6),
+                                                     (0.5, 0.01, 1e-3, 1000.0)])
+    def test_on_the_equator_due_west_they_are_sharp(self, speed, g, w, radius):
+        # At F on the equator (d̂ ⊥ n̂) with v due west: ∇Φ = g ẑ, −2ω⃗ × v = −2ωV ẑ (along −∇Φ:
+        # |a| = g + 2ωV), and the radial direction, in the equator plane, is H's eigenvector of
+        # eigenvalue −2GM/R³ − ω²: every bound at τ = 0 is the true value.
+        e = ref.earth(0.0, g, w, radius)
+        problem = sphere._Inputs((0.0, 0.0, 0.0), (0.0, -speed, 0.0), 0.0, g, w, radius).problem()
+        got = problem._step_bounds(problem.start("landing"), 0.0)
+        dn, grad, hess, acc, _ = exact_fields(e, np.zeros(3), np.array([0.0, -speed, 0.0]))
+        assert acc == pytest.approx(g + 2.0 * w * speed, rel=1e-14)
+        assert hess == pytest.approx(2.0 * e.gm / radius**3 + w * w, rel=1e-14)
+        for bound, exact in zip(got, (speed, dn, grad, hess, acc)):
+            assert bound == pytest.approx(exact, rel=1e-12)
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", FLIGHTS)
+    def test_the_speed_bound_is_the_speed_on_reaching_the_ground(self, start, velocity, lat, g, w, radius):
+        # Jacobi's integral ½|v|² + Φ is conserved in the turning frame, so |v|² = |v₀|² + 2g(ζ₀ − ζ):
+        # largest, √(|v₀|² + 2gζ₀), where the body reaches the ground — V itself (kills `_derive_297`,
+        # 3gζ₀ for 2gζ₀).
+        flight = ref.fly(list(start), list(velocity), lat, g, w, radius=radius)
+        problem = sphere._Inputs(start, velocity, lat, g, w, radius).problem()
+        speed = problem._step_bounds(problem.start("landing"), 0.0)[0]
+        assert speed == pytest.approx(np.linalg.norm(flight.landing.velocity), rel=1e-10)
+
+    @pytest.mark.parametrize("speed, g, radius", [(3000.0, 9.80665, 6.371e6), (10.0, 9.80665, 6.371e6),
+                                                  (4.0, 0.01, 1000.0), (0.05, 0.01, 1000.0)])
+    def test_the_third_bound_is_sharp_for_a_radial_start_without_rotation(self, speed, g, radius):
+        # Radial motion in 1/r gravity: Φ(r(t))''' = Φ'''ṙ³ + 3Φ''ṙr̈ + Φ'r⃛ with Φ' = GM/r²,
+        # Φ'' = −2GM/r³, Φ''' = 6GM/r⁴, r̈ = −GM/r², r⃛ = 2GM ṙ/r³: ζ''' = (6GM ṙ³/r⁴ + 8(GM)²ṙ/r⁵)/g —
+        # the bound at the start over a step of zero (ω = 0, on the ground).
+        problem = sphere._Inputs((0.0, 0.0, 0.0), (0.0, 0.0, speed), 45.0, g, 0.0, radius).problem()
+        bound = problem.height_third_bound(problem.start("landing"), 0.0)
+        gm = g * radius * radius
+        assert bound == pytest.approx((6.0 * gm * speed**3 / radius**4 + 8.0 * gm * gm * speed / radius**5) / g,
+                                      rel=1e-11)
+
+
+class TestSphereLandingsOnTheGround:
+    """Where the search says the body lands, it is on the level ground: the reference's level
+    height (Φ − Φ_F)/g of the landing point (tests/reference_sphere.py, the site at 40 digits)
+    is zero within what the search resolves — its zero lies within 2 EPS·t of the time it
+    gives, i.e. 2 EPS·t·|v| of height — for a 28-hour orbit, quarter-hour and 88-minute flights,
+    a 300 km flight near break-up and a hop, floats and arrays (the landings lie within
+    1e-9 m). The height's second derivative ζ'' steers the search's steps and its stop:
+    mutants that spoil its |v|² or its radial term leave landings off the ground by far more
+    (`_derivatives_195`: 2 mm after the orbit, 1.4 µm after 6 minutes; `_derivatives_223`:
+    1.2 µm near break-up, 7 nm after 6 minutes)."""
+
+    @pytest.mark.parametrize("start, velocity, lat, g, w, radius", [
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 10800.0), 0.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), 90.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 10.0), (0.0, 7000.0, 1000.0), -40.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.0), (5000.0, 3000.0, 2000.0), 20.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 10.0), (0.0, 7798.812022219852, 136.12877021081138), 30.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 0.0), (3000.0, -2000.0, 1500.0), -30.0, 9.80665, 7.292115e-5, 6.371e6),
+        ((0.0, 0.0, 10.0), (20.0, 0.0, 30.0), 30.0, 1.0, 3e-3, 5e5),
+        ((0.0, 0.0, 0.0), (389.524, -1104.586, 700.948), 60.0, 2.0, 3e-3, 5e5),
+    ])
+    def test_the_landing_point_is_on_the_ground(self, start, velocity, lat, g, w, radius):
+        e = ref.earth(lat, g, w, radius)
+        pair = tuple(np.array([v, 0.5 * v]) for v in velocity)
+        for down in (sphere.landing(start, velocity, lat, g, w, radius), sphere.landing(start, pair, lat, g, w, radius)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            t = float(np.ravel(down.time_s)[0])
+            r = np.array([float(np.ravel(p)[0]) for p in down.position_m])
+            _, v = sphere.state_at(t, start, velocity, lat, g, w, radius)
+            resolved = 2.0 * np.finfo(float).eps * t * np.linalg.norm(v)
+            assert abs(ref.level_height(e, r)) <= resolved + 1e-9
+
+
+class TestSphereHeightsOfPoints:
+    """sphere.height: the level height (Φ − Φ_F)/g of points in every direction — south, east,
+    both at once, below F's horizon, 1 m to 1 000 km away — against the reference's
+    (tests/reference_sphere.py: the site at 40 digits, the potential without cancellation), on
+    the Earth, at its pole, and on a planet near break-up at its equator and at −60° (where
+    the plumb line's tilt ε is large), floats and one array: to 1e-12 (kills `_Problem.height`
+    7, 19, 21–23 and `_Problem._radial` 5, 8, 9, 17, 19: |r|², r̂·r or |n̂ × r|² short of a
+    component or mixing two)."""
+
+    POINTS = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (3.0, -4.0, 2.0), (1e5, 0.0, 0.0), (0.0, -1e5, 500.0),
+              (-3e5, 2e5, -1e4), (1e6, 1e6, 1e6)]
+
+    @pytest.mark.parametrize("lat, g, w, radius", [(45.0, 9.80665, 7.292115e-5, 6.371e6),
+                                                   (90.0, 9.80665, 7.292115e-5, 6.371e6),
+                                                   (0.0, 1.0, 3e-3, 5e5), (-60.0, 2.0, 3e-3, 5e5)])
+    def test_heights_as_the_reference(self, lat, g, w, radius):
+        e = ref.earth(lat, g, w, radius)
+        many = sphere.height(tuple(np.array(c) for c in zip(*self.POINTS)), lat, g, w, radius)
+        for point, in_array in zip(self.POINTS, many):
+            want = ref.level_height(e, np.array(point))
+            tol = 1e-12 * abs(want) + 1e-15 * np.linalg.norm(point)
+            assert abs(sphere.height(point, lat, g, w, radius) - want) <= tol
+            assert abs(in_array - want) <= tol
+
+
+class TestSphereNonFiniteStarts:
+    """A start that is not finite is refused, naming the option it came in (kills
+    `_Inputs.__init___23`, the name dropped)."""
+
+    @pytest.mark.parametrize("position, velocity, name", [
+        ((math.nan, 0.0, 10.0), (0.0, 0.0, 1.0), "position_m"),
+        ((0.0, 0.0, math.inf), (0.0, 0.0, 1.0), "position_m"),
+        ((0.0, 0.0, 10.0), (0.0, math.nan, 1.0), "velocity_m_s"),
+        ((0.0, 0.0, np.array([10.0, math.nan])), (0.0, 0.0, 1.0), "position_m"),
+    ])
+    def test_the_option_is_named(self, position, velocity, name):
+        for solve in (sphere.landing, sphere.apex):
+            with pytest.raises(InvalidInput) as info:
+                solve(position, velocity, 45.0)
+            assert info.value.parameter == name
+
+
+class TestSphereOrbitDippingUnderTheEquator:
+    """Due east from 10 m above the equator of the turning Earth, at the speed (from vis-viva,
+    mpmath) whose Kepler orbit's periapsis, half an orbit on, lies 3 mm inside the ground (the
+    equator's circle of radius R): it lands, 42 minutes later, where DOP853 lands it (steps of
+    at most 10 s, not to step over the 56 s the orbit spends below the ground; the crossing is
+    so shallow, ζ' ≈ 2e-4 m/s, that the flight's 1e-12 puts its time only to ~1e-7). The
+    shortcut "the periapsis stays up" must not fire: Φ there, −GM/p − ½ω²p², is 3 mm·g below
+    Φ_F, inside the 1e-9 |Φ_F| (6 mm) band that the shortcut must clear upward (kills
+    `_derive` 441, 444, 445: the centrifugal term of Φ at p flipped or lost; 455: the band
+    turned downward)."""
+
+    G, W, R = 9.80665, 7.292115e-5, 6.371e6
+
+    def speed(self, dip):
+        with mpmath.workdps(40):
+            gm = (mpmath.mpf(self.G) + mpmath.mpf(self.W) ** 2 * self.R) * mpmath.mpf(self.R) ** 2
+            apo, peri = mpmath.mpf(self.R) + 10, mpmath.mpf(self.R) - mpmath.mpf(dip)
+            x = 2 * (peri / apo) / (1 + peri / apo)  # apo·v²/GM at the apoapsis
+            return float(mpmath.sqrt(x * gm / apo) - mpmath.mpf(self.W) * apo)  # less the ground's speed
+
+    def test_it_lands(self):
+        v = self.speed(0.003)
+        flight = ref.fly([0.0, 0.0, 10.0], [0.0, v, 0.0], 0.0, self.G, self.W, t_max=3000.0, max_step=10.0)
+        assert flight.landing is not None
+        for down in (sphere.landing((0.0, 0.0, 10.0), (0.0, v, 0.0), 0.0),
+                     sphere.landing((0.0, 0.0, 10.0), (0.0, np.array([v, 10.0]), 0.0), 0.0)):
+            assert int(np.ravel(down.status)[0]) == sphere.LANDED
+            assert float(np.ravel(down.time_s)[0]) == pytest.approx(flight.landing.time, rel=1e-7)
+
+
+class TestSphereSingleComponentsInArrays:
+    """Components given as plain numbers (1.0, 0, 2) next to arrays are each case's value, not
+    only plain zeros skipped: every lane lands as its float case does, and as DOP853 (kills
+    `_Inputs.__init___47`, a plain 1 taken for a zero)."""
+
+    def test_each_lane_as_its_float_case(self):
+        z = np.array([10.0, 20.0])
+        for velocity in ((1.0, 0, 2.0), (0.0, 1.0, 1.0), (1, 1, 0.0)):
+            many = sphere.landing((0.0, 0.0, z), velocity, 45.0)
+            for i, height in enumerate(z):
+                one = sphere.landing((0.0, 0.0, float(height)), tuple(float(v) for v in velocity), 45.0)
+                assert many.time_s[i] == pytest.approx(one.time_s, rel=1e-14)
+                for k in range(3):
+                    assert many.position_m[k][i] == pytest.approx(one.position_m[k], rel=1e-12, abs=1e-12)
+        flight = ref.fly([0.0, 0.0, 10.0], [1.0, 0.0, 2.0], 45.0, 9.80665, 7.292115e-5)
+        many = sphere.landing((0.0, 0.0, z), (1.0, 0, 2.0), 45.0)
+        assert many.position_m[0][0] == pytest.approx(flight.landing.position[0], rel=1e-10)
