@@ -139,6 +139,11 @@ class TestForces:
             assert np.allclose(result.centrifugal, -np.cross(w, np.cross(w, r)), rtol=1e-14, atol=1e-16)
             assert np.allclose(result.translational, -a, rtol=0, atol=0)
             assert np.allclose(result.forces_n(3.0).coriolis, -6 * np.cross(w, v), rtol=1e-14, atol=0)
+            # the total of mln22's four terms, −ω̇⃗ × r − 2ω⃗ × v − ω⃗ × (ω⃗ × r) − A⃗
+            expected = -np.cross(wd, r) - 2 * np.cross(w, v) - np.cross(w, np.cross(w, r)) - a
+            size = np.abs(np.cross(wd, r)) + 2 * np.abs(np.cross(w, v)) + np.abs(np.cross(w, np.cross(w, r))) + np.abs(a)
+            assert np.all(np.abs(np.subtract(result.total, expected)) <= 1e-14 * size)
+            assert np.all(np.abs(np.subtract(result.forces_n(3.0).total, 3 * expected)) <= 1e-14 * 3 * size)
 
     def test_earth_case_matches_the_equation_of_motion(self):
         """The uniform model's acceleration minus gravity is Coriolis + centrifugal."""
