@@ -255,10 +255,11 @@ class _Problem:
         xp = self.xp
         big = lambda v: _largest_abs(xp, v)  # noqa: E731
         w_big = big(self.omega)
-        r = [big(v) for v in self.r0]
+        v, r = [big(u) for u in self.v0], [big(u) for u in self.r0]
         # x * x, not x ** 2: a float power raises OverflowError where a product gives inf
-        v_big = math.sqrt(sum(big(v) * big(v) for v in self.v0)) + w_big * math.sqrt(sum(x * x for x in r))
-        return v_big, math.sqrt(sum(x * x for x in r)), w_big, big(self.g), float(xp.min(self.g))
+        r_norm = math.sqrt(sum(x * x for x in r))
+        v_big = math.sqrt(sum(x * x for x in v)) + w_big * r_norm
+        return v_big, r_norm, w_big, big(self.g), float(xp.min(self.g))
 
     @cached_property
     def scale(self):
